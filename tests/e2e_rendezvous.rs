@@ -64,13 +64,18 @@ fn e2e_skylab_rendezvous_reaches_station_keeping() {
     }
     let braking = &phases[8];
     let end_range = braking["range_end_m"].as_f64().unwrap();
-    // TODO(issue 6): the true range at the end of braking is 1.5 km against the 305 m hold
-    // point (navigation error of the proximity phases): bounded here, not yet the zone.
-    assert!(end_range < 3000.0, "{braking}");
+    // Braking ends in the station-keeping zone (800-1200 ft, at most 1 ft/s relative speed,
+    // as the flight software estimates it): the true range and speed within the zone's
+    // bounds widened by the relative navigation's error at that range.
+    assert!((150.0..500.0).contains(&end_range), "{braking}");
     assert!(
-        braking["speed_end_m_s"].as_f64().unwrap() < 2.0,
+        braking["speed_end_m_s"].as_f64().unwrap() < 0.5,
         "{braking}"
     );
+    // The radar tracked the target through the proximity phases (radar pointing between
+    // maneuvers): most frames from MC2 on are valid.
+    let radar = &s["nav"]["radar"];
+    assert!(radar["frames_valid"].as_u64().unwrap() > 100, "{radar}");
 }
 
 #[test]

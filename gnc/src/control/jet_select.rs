@@ -83,9 +83,9 @@ pub struct JetSelectConfig {
     /// Most jets in a rotation set. Recommended 2 (the Shuttle DAP's usual jets per axis for
     /// primary rotation; 1 for verniers is also sensible).
     pub rotation_jets: usize,
-    /// Most jets in a translation set. Recommended 2 (one fore, one aft, so that the torques
-    /// of a translation largely cancel; larger sets balance torques with opposing jets that
-    /// the rotation sets also need).
+    /// Most jets in a translation set. Recommended 3 (one fore jet and a throttled aft pair,
+    /// or the reverse: with the duty weights of [`JetSet::weights`] their torques cancel in
+    /// pitch, yaw and roll at once; two jets can balance one axis only).
     pub translation_jets: usize,
     /// Largest allowed ratio of off-axis to on-axis effect in a set. Recommended 0.5.
     pub max_cross_coupling: f64,
@@ -95,20 +95,25 @@ impl Default for JetSelectConfig {
     fn default() -> Self {
         Self {
             rotation_jets: 2,
-            translation_jets: 2,
+            translation_jets: 3,
             max_cross_coupling: 0.5,
         }
     }
 }
 
-/// A stored jet set and its effect when all its jets fire.
+/// A stored jet set and its effect when its jets fire for a commanded on-time, each jet for
+/// its duty weight of it.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct JetSet {
     /// Jet indices (into the [`JetTable`]).
     pub jets: Vec<usize>,
-    /// Angular acceleration, body axes, rad/s^2.
+    /// Duty weight of each jet in (0, 1]: the share of the commanded on-time it fires (1
+    /// for every jet of a rotation set; below 1 for the jets a translation set throttles to
+    /// cancel the torque of the others).
+    pub weights: Vec<f64>,
+    /// Angular acceleration, body axes, rad/s^2 (the weighted sum).
     pub angular_accel: Vector3<f64>,
-    /// Linear acceleration, body axes, m/s^2.
+    /// Linear acceleration, body axes, m/s^2 (the weighted sum).
     pub linear_accel: Vector3<f64>,
 }
 
@@ -117,6 +122,12 @@ impl JetSet {
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.jets.is_empty()
+    }
+
+    /// Duty weight of the set's `i`-th jet (1 where none is stored).
+    #[must_use]
+    pub fn weight(&self, i: usize) -> f64 {
+        self.weights.get(i).copied().unwrap_or(1.0)
     }
 }
 
@@ -327,6 +338,7 @@ impl JetSelector {
                     set.len(),
                     JetSet {
                         jets: set.to_vec(),
+                        weights: vec![1.0; set.len()],
                         angular_accel: alpha,
                         linear_accel: acc,
                     },
@@ -350,42 +362,85 @@ impl JetSelector {
     ) -> JetSet {
         let mut best: Option<(f64, f64, JetSet)> = None;
         for_each_subset(members, cfg.translation_jets.max(1), &mut |set| {
-            let (alpha, acc) = Self::effect(set, torque, force, i_inv, mass);
-            let on = s * acc[k];
-            if on <= 0.0 || off_axis_norm(&acc, k) > cfg.max_cross_coupling * on {
-                return;
-            }
-            // Torque in units of each axis's rotation authority (an axis without authority
-            // counts in absolute terms, heavily).
-            let share = (0..3)
-                .map(|j| {
-                    if authority[j] > 0.0 {
-                        alpha[j].abs() / authority[j]
-                    } else {
-                        alpha[j].abs() * 1e12
-                    }
-                })
-                .fold(0.0, f64::max);
-            let coupling = share / on;
-            let better = match &best {
-                None => true,
-                Some((b_c, b_on, _)) => {
-                    coupling < b_c * 0.99 - 1e-15 || (coupling <= b_c * 1.01 + 1e-15 && on > *b_on)
+            for (weights, alpha, acc) in Self::weightings(set, torque, force, i_inv, mass) {
+                let on = s * acc[k];
+                if on <= 0.0 || off_axis_norm(&acc, k) > cfg.max_cross_coupling * on {
+                    return;
                 }
-            };
-            if better {
-                best = Some((
-                    coupling,
-                    on,
-                    JetSet {
-                        jets: set.to_vec(),
-                        angular_accel: alpha,
-                        linear_accel: acc,
-                    },
-                ));
+                // Torque in units of each axis's rotation authority (an axis without authority
+                // counts in absolute terms, heavily).
+                let share = (0..3)
+                    .map(|j| {
+                        if authority[j] > 0.0 {
+                            alpha[j].abs() / authority[j]
+                        } else {
+                            alpha[j].abs() * 1e12
+                        }
+                    })
+                    .fold(0.0, f64::max);
+                let coupling = share / on;
+                let better = match &best {
+                    None => true,
+                    Some((b_c, b_on, _)) => {
+                        coupling < b_c * 0.99 - 1e-15
+                            || (coupling <= b_c * 1.01 + 1e-15 && on > *b_on)
+                    }
+                };
+                if better {
+                    best = Some((
+                        coupling,
+                        on,
+                        JetSet {
+                            jets: set.to_vec(),
+                            weights,
+                            angular_accel: alpha,
+                            linear_accel: acc,
+                        },
+                    ));
+                }
             }
         });
         best.map(|b| b.2).unwrap_or_default()
+    }
+
+    /// The weightings of a translation subset \[RECON]: all jets at full on-time, and each
+    /// split of the subset into jets at full on-time (A) and throttled jets (B, one shared
+    /// duty weight w) with `w = -(T_A . T_B) / |T_B|^2` in (0, 1), the weight that leaves the
+    /// least torque (a fore jet at full on-time, the aft ones throttled by the ratio of
+    /// their moment arms: the Shuttle's translation jets are not balanced at equal on-time).
+    /// Returns (weights, angular acceleration, linear acceleration) per weighting.
+    fn weightings(
+        set: &[usize],
+        torque: &[Vector3<f64>],
+        force: &[Vector3<f64>],
+        i_inv: &Matrix3<f64>,
+        mass: f64,
+    ) -> Vec<(Vec<f64>, Vector3<f64>, Vector3<f64>)> {
+        let (alpha, acc) = Self::effect(set, torque, force, i_inv, mass);
+        let mut out = vec![(vec![1.0; set.len()], alpha, acc)];
+        let n = set.len();
+        if n < 2 {
+            return out;
+        }
+        for mask in 1..(1usize << n) - 1 {
+            let in_b = |i: usize| mask & (1 << i) != 0;
+            let sum = |b: bool, v: &[Vector3<f64>]| -> Vector3<f64> {
+                (0..n).filter(|&i| in_b(i) == b).map(|i| v[set[i]]).sum()
+            };
+            let (t_a, t_b) = (sum(false, torque), sum(true, torque));
+            let tb2 = t_b.norm_squared();
+            if tb2 <= 0.0 {
+                continue;
+            }
+            let w = -t_a.dot(&t_b) / tb2;
+            if !(w > 0.0 && w < 1.0) {
+                continue;
+            }
+            let (f_a, f_b) = (sum(false, force), sum(true, force));
+            let weights = (0..n).map(|i| if in_b(i) { w } else { 1.0 }).collect();
+            out.push((weights, i_inv * (t_a + t_b * w), (f_a + f_b * w) / mass));
+        }
+        out
     }
 
     /// Rotation set of `group` for axis `axis` (0 roll, 1 pitch, 2 yaw) and sense `u`.
@@ -464,8 +519,8 @@ impl JetSelector {
     ) -> JetCommands {
         let mut out: JetCommands = Vec::with_capacity(8);
         let mut push = |set: &JetSet, on: f64| {
-            for &j in &set.jets {
-                let t = on.min(cycle_s);
+            for (i, &j) in set.jets.iter().enumerate() {
+                let t = (on * set.weight(i)).min(cycle_s);
                 match out.iter_mut().find(|(i, _)| *i == j) {
                     Some(entry) => entry.1 = (entry.1 + t).min(cycle_s),
                     None => out.push((j, t)),

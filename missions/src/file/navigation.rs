@@ -155,6 +155,25 @@ pub struct RelativeFilterSpec {
     pub initial_w: Option<Located<InitialWSpec>>,
     /// The filter's radar noise model.
     pub noise: Option<Located<RadarNoiseSpec>>,
+    /// 9.8.2 automatic W reinitialisation (default: on for options a and b, off for c and
+    /// d, gnc's recommendation).
+    pub reinitialization: Option<Located<bool>>,
+    /// Execution error of the orbiter's maneuvers added to its velocity uncertainty when each
+    /// ends (gnc::nav::relative::ManeuverError; default none).
+    pub maneuver_error: Option<Located<ManeuverErrorSpec>>,
+}
+
+/// `[navigation.relative.maneuver_error]`: per axis, sigma^2 = (fraction |dv|)^2 +
+/// (accel t_thrust)^2 + floor^2.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ManeuverErrorSpec {
+    /// Share of the maneuver's |delta-v| (default 0).
+    pub fraction: Option<Located<f64>>,
+    /// Unsensed acceleration over the thrusting time (default 0).
+    pub accel: Option<Located<Quantity<Acceleration>>>,
+    /// Floor per maneuver (default 0).
+    pub floor: Option<Located<Quantity<Speed>>>,
 }
 
 /// `[navigation.relative.initial_w]`: diagonal W_I, 1 sigma per axis.

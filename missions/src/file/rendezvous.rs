@@ -83,4 +83,12 @@ pub struct RendezvousSection {
     pub station_keeping: Located<Quantity<Time>>,
     /// Proximity flight-software cycle.
     pub proximity_cycle: Option<Located<Quantity<Time>>>,
+    /// Point the rendezvous radar at the target between maneuvers whenever the estimated
+    /// range is below this (absent: the orbiter drifts free between maneuvers).
+    pub track_range: Option<Located<Quantity<Length>>>,
+    /// While pointing, re-point when the line of sight has moved this far from the
+    /// boresight (default 5 deg).
+    pub track_retarget: Option<Located<Quantity<Angle>>>,
+    /// Jet group of the radar pointing (default: `jets`).
+    pub track_jets: Option<Located<JetGroupName>>,
 }

@@ -311,8 +311,12 @@ fn relative(
         FilterOptionName::C => StateOption::c(),
         FilterOptionName::D => StateOption::d(biases),
     };
-    // gnc's recommendation: automatic W reinitialisation for options A/B only.
-    cfg.reinit.enabled = matches!(name, FilterOptionName::A | FilterOptionName::B);
+    // gnc's recommendation: automatic W reinitialisation for options A/B only, unless the
+    // file says.
+    cfg.reinit.enabled = spec.reinitialization.as_ref().map_or(
+        matches!(name, FilterOptionName::A | FilterOptionName::B),
+        |r| r.value,
+    );
     cfg.k_sigma_edit = ratio(
         src,
         &spec.residual_gate,
@@ -324,6 +328,13 @@ fn relative(
     }
     if let Some(noise) = &spec.noise {
         radar_noise(src, &noise.value, out)?;
+    }
+    if let Some(m) = &spec.maneuver_error {
+        let k = |f: &str| format!("navigation.relative.maneuver_error.{f}");
+        let e = &mut out.relative.maneuver_error;
+        e.fraction = ratio(src, &m.value.fraction, &k("fraction"), e.fraction)?;
+        e.accel_mps2 = quantity(src, &m.value.accel, &k("accel"), e.accel_mps2, true)?;
+        e.floor_mps = quantity(src, &m.value.floor, &k("floor"), e.floor_mps, true)?;
     }
     Ok(())
 }

@@ -95,6 +95,13 @@ fn phases(
     Ok(out)
 }
 
+fn group(name: Option<&Located<JetGroupName>>) -> JetGroup {
+    match name.map(|g| g.value) {
+        Some(JetGroupName::Vernier) => JetGroup::Vernier,
+        _ => JetGroup::Primary,
+    }
+}
+
 fn engines(
     src: &SourceFile<'_>,
     list: &Located<Vec<Located<String>>>,
@@ -340,10 +347,8 @@ pub(crate) fn rendezvous(
         )?,
         engines: engines(src, &r.engines, orbiter)?,
         align: sim_time(src, &r.align, &format!("{K}.align"), "align", false)?,
-        jets: match r.jets.as_ref().map(|g| g.value) {
-            Some(JetGroupName::Vernier) => JetGroup::Vernier,
-            _ => JetGroup::Primary,
-        },
+        jets: group(r.jets.as_ref()),
+        track_jets: group(r.track_jets.as_ref().or(r.jets.as_ref())),
         holds,
         phases: phase_list,
         braking,
@@ -364,5 +369,17 @@ pub(crate) fn rendezvous(
         )?
         .secs(),
         proximity_cycle_s: prox,
+        track_range_m: r
+            .track_range
+            .as_ref()
+            .map(|q| check::positive(src, q, &format!("{K}.track_range"), "track_range"))
+            .transpose()?,
+        track_retarget_rad: quantity(
+            src,
+            &r.track_retarget,
+            &format!("{K}.track_retarget"),
+            5f64.to_radians(),
+            false,
+        )?,
     })
 }

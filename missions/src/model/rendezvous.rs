@@ -70,4 +70,11 @@ pub struct RendezvousSettings {
     pub station_keeping_s: f64,
     /// Proximity flight-software cycle (braking and station keeping), s.
     pub proximity_cycle_s: f64,
+    /// Radar pointing between maneuvers: below this estimated range the orbiter holds the
+    /// radar boresight on the estimated line of sight (LVLH hold), m; `None`: free drift.
+    pub track_range_m: Option<f64>,
+    /// Re-point when the estimated line of sight is this far off the boresight, rad.
+    pub track_retarget_rad: f64,
+    /// Jets of the radar pointing.
+    pub track_jets: JetGroup,
 }

@@ -288,6 +288,36 @@ pub struct RelativeNavConfig {
     pub max_range_m: f64,
     /// Largest physical range rate, m/s (recommended 500 m/s).
     pub max_range_rate_mps: f64,
+    /// Execution error of the orbiter's own maneuvers, added to its velocity uncertainty
+    /// when a maneuver ends ([`super::RelativeNav::maneuver_executed`]).
+    pub maneuver_error: ManeuverError,
+}
+
+/// 1-sigma execution error of a maneuver as the navigation sees it \[RECON]: the seed's
+/// 12-state options carry no process noise and reinitialise W only for options A/B, so a
+/// filter that has converged believes its velocity to millimetres per second; but the
+/// accelerometers integrate their bias over every second of thrusting and their scale
+/// factor and misalignment over every m/s, so each maneuver leaves a velocity error the
+/// filter must be told of, or it cannot see (and correct) it. Per axis:
+/// `sigma^2 = (fraction |dv|)^2 + (accel t_thrust)^2 + floor^2`. Default all zero (none).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ManeuverError {
+    /// Share of the maneuver's |delta-v| (scale factor and misalignment).
+    pub fraction: f64,
+    /// Unsensed acceleration over the thrusting time (accelerometer bias), m/s^2.
+    pub accel_mps2: f64,
+    /// Per-maneuver floor, m/s.
+    pub floor_mps: f64,
+}
+
+impl ManeuverError {
+    /// 1-sigma per axis for a maneuver of `dv_mps` (m/s) thrusting for `t_thrust_s` (s).
+    #[must_use]
+    pub fn sigma_mps(&self, dv_mps: f64, t_thrust_s: f64) -> f64 {
+        let a = self.fraction * dv_mps.abs();
+        let b = self.accel_mps2 * t_thrust_s.max(0.0);
+        (a * a + b * b + self.floor_mps * self.floor_mps).sqrt()
+    }
 }
 
 impl Default for RelativeNavConfig {
@@ -307,6 +337,7 @@ impl Default for RelativeNavConfig {
             use_angles: true,
             max_range_m: 600e3,
             max_range_rate_mps: 500.0,
+            maneuver_error: ManeuverError::default(),
         }
     }
 }

@@ -233,6 +233,16 @@ impl RelativeNav {
         self.reinit.maneuver_completed(t_s, was_tpi);
     }
 
+    /// The orbiter's own maneuver of `dv_mps` (sensed |delta-v|, m/s) over `t_thrust_s` (s)
+    /// has ended: its execution error ([`super::config::ManeuverError`]) is added to the
+    /// primary's velocity uncertainty (the state is the navigated one: nothing to add).
+    pub fn maneuver_executed(&mut self, dv_mps: f64, t_thrust_s: f64) {
+        let sigma = self.config.maneuver_error.sigma_mps(dv_mps, t_thrust_s);
+        if sigma.is_finite() && sigma > 0.0 {
+            self.apply_delta_v(Vehicle::Primary, Vector3::zeros(), sigma);
+        }
+    }
+
     /// Set MANTM, the time of the next maneuver's final targeting computation (`None`: none
     /// planned).
     pub fn set_next_maneuver_time(&mut self, mantm_s: Option<f64>) {

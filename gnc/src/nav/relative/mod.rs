@@ -16,8 +16,8 @@ pub mod reinit;
 
 pub use air::{AirFix, AirInput, AirOutput, automatic_initialization};
 pub use config::{
-    BiasModel, EstimatedVehicles, RadarNoise, RelativeNavConfig, RelativeUncertainty, StateOption,
-    Vehicle,
+    BiasModel, EstimatedVehicles, ManeuverError, RadarNoise, RelativeNavConfig,
+    RelativeUncertainty, StateOption, Vehicle,
 };
 pub use filter::{RadarOutcome, RelativeEstimate, RelativeNav, VehicleState};
 pub use geometry::{RadarPrediction, radar_prediction};

@@ -107,6 +107,14 @@ pub struct BrakingConfig {
     /// Transfer time of a zone-positioning CW transfer, s \[ASSUMED]. Must avoid the CW
     /// singular times (T/P = 1, 1.4067, 2, ...).
     pub positioning_time_s: f64,
+    /// Acceleration of the braking jets, m/s^2 \[RECON]: the seed's gate test treats the
+    /// braking burn as an impulse at t + delta_t_B. A heavy vehicle on RCS brakes for tens of
+    /// seconds and flies hundreds of metres meanwhile (past the next gate, or past the hold
+    /// range); with a positive value a gate burn (LOS mode) and the terminal stop start early
+    /// by the distance flown during the burn, so that they end at the gate / the hold range.
+    /// Default 0: impulsive (the seed). The executive sets it from its jet table and mass
+    /// estimate ([`super::BrakingSequencer::set_braking_accel`]).
+    pub braking_accel_mps2: f64,
 }
 
 impl Default for BrakingConfig {
@@ -129,6 +137,7 @@ impl Default for BrakingConfig {
             los_rate_target_rad_s: 0.0,
             burn_settle_s: 4.0,
             positioning_time_s: 1200.0,
+            braking_accel_mps2: 0.0,
         }
     }
 }
@@ -166,6 +175,7 @@ impl BrakingConfig {
             ("k3_closing_margin_mps", self.k3_closing_margin_mps),
             ("los_rate_limit_rad_s", self.los_rate_limit_rad_s),
             ("burn_settle_s", self.burn_settle_s),
+            ("braking_accel_mps2", self.braking_accel_mps2),
         ];
         for (field, v) in non_neg {
             if !v.is_finite() || v < 0.0 {

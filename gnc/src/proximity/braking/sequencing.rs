@@ -372,6 +372,26 @@ impl BrakingSequencer {
         }))
     }
 
+    /// Distance flown while braking from the closing rate `closing` to `target` (m/s) at
+    /// [`BrakingConfig::braking_accel_mps2`] (0 when impulsive or no braking is needed).
+    fn burn_travel_m(&self, closing: f64, target: f64) -> f64 {
+        let a = self.cfg.braking_accel_mps2;
+        if a <= 0.0 || closing <= target {
+            return 0.0;
+        }
+        let target = target.max(0.0);
+        (closing * closing - target * target) / (2.0 * a)
+    }
+
+    /// Set the braking acceleration the gate and terminal tests use
+    /// ([`BrakingConfig::braking_accel_mps2`]): the executive's current estimate (the mass
+    /// changes as propellant is used). Non-finite or negative values are ignored.
+    pub fn set_braking_accel(&mut self, accel_mps2: f64) {
+        if accel_mps2.is_finite() && accel_mps2 >= 0.0 {
+            self.cfg.braking_accel_mps2 = accel_mps2;
+        }
+    }
+
     fn after_gate(&self) -> Option<usize> {
         self.next_gate.checked_sub(1)
     }
@@ -389,7 +409,9 @@ impl BrakingSequencer {
         let n = cfg.gates.len();
         let lead = cfg.ignition_delay_s;
         let rho_ig = p.range_m + p.range_rate_mps * lead;
-        if self.next_gate >= n && rho_ig <= cfg.zone.hold_range_m {
+        let closing = p.closing_rate_mps();
+        if self.next_gate >= n && rho_ig - self.burn_travel_m(closing, 0.0) <= cfg.zone.hold_range_m
+        {
             self.terminal_done = true;
             return self.null_at(p, p.t_s + lead);
         }
@@ -397,7 +419,11 @@ impl BrakingSequencer {
             .cycle
             .is_multiple_of(u64::from(cfg.k4_range_rate_cycles))
         {
-            if self.next_gate < n && rho_ig <= cfg.gates.gates()[self.next_gate].range_m {
+            if self.next_gate < n
+                && rho_ig
+                    - self.burn_travel_m(closing, cfg.gates.gates()[self.next_gate].closing_max_mps)
+                    <= cfg.gates.gates()[self.next_gate].range_m
+            {
                 let i = self.next_gate;
                 let g = cfg.gates.gates()[i];
                 self.next_gate += 1;
@@ -417,7 +443,6 @@ impl BrakingSequencer {
                 return Ok(c);
             }
             let (lo, hi) = cfg.gates.segment_limits(self.next_gate);
-            let closing = p.closing_rate_mps();
             if closing < lo {
                 let target = lo + cfg.k3_closing_margin_mps;
                 return self.range_rate_burn(
@@ -592,6 +617,41 @@ mod tests {
         // Busy until t_ig + settle.
         let out = b.cycle(&p.predict(MU_EARTH, 12.0).unwrap(), false).unwrap();
         assert!(out.waiting_for_burn && out.command.is_none());
+    }
+
+    #[test]
+    fn finite_braking_burn_starts_early_enough_to_end_at_the_gate() {
+        // Closing at 12 m/s, 2400 m: with an impulsive burn the 6000 ft gate is not reached at
+        // ignition (2400 - 12 x 30 = 2040 m > 1828.8 m); braking to 30 ft/s at 0.03 m/s^2
+        // flies (12^2 - 9.144^2)/(2 x 0.03) = 1006 m, so the finite-burn test fires now.
+        let p = state(
+            10.0,
+            Vector3::new(0.0, -2400.0, 0.0),
+            Vector3::new(0.0, 12.0, 0.0),
+        );
+        let mut impulsive = BrakingSequencer::new(BrakingConfig::default()).unwrap();
+        assert!(impulsive.cycle(&p, false).unwrap().command.is_none());
+        let mut finite = BrakingSequencer::new(BrakingConfig::default()).unwrap();
+        finite.set_braking_accel(0.03);
+        let c = finite.cycle(&p, false).unwrap().command.expect("gate burn");
+        assert_eq!(c.kind, ManeuverKind::GateBraking { gate: 0 });
+        // Bad values are ignored, never stored.
+        finite.set_braking_accel(f64::NAN);
+        finite.set_braking_accel(-1.0);
+        assert!((finite.cfg.braking_accel_mps2 - 0.03).abs() < 1e-15);
+        // The terminal stop: past the last gate at 2 m/s, 420 m, 0.01 m/s^2 flies 200 m:
+        // 420 - 2 x 30 - 200 = 160 m < the 304.8 m hold range, so the stop is commanded.
+        let mut t = BrakingSequencer::new(BrakingConfig::default()).unwrap();
+        t.set_braking_accel(0.01);
+        let q = state(
+            0.0,
+            Vector3::new(0.0, -420.0, 0.0),
+            Vector3::new(0.0, 2.0, 0.0),
+        );
+        let c = t.cycle(&q, false).unwrap().command.expect("terminal stop");
+        assert_eq!(c.kind, ManeuverKind::TerminalNull);
+        let mut t0 = BrakingSequencer::new(BrakingConfig::default()).unwrap();
+        assert!(t0.cycle(&q, false).unwrap().command.is_none());
     }
 
     #[test]

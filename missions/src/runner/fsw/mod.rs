@@ -164,6 +164,9 @@ impl Fsw {
         let nav = mission.navigation;
         let name = vehicles[orbiter].name.clone();
         let sensors = Sensors::new(&vehicles[orbiter], &name, mission.seed);
+        let radar_boresight_body = sensors
+            .radar_mount(&Vector3::zeros())
+            .map(|m| m.q_body_to_sensor.inverse() * Vector3::z());
         let truth = Truth::take(vehicles, orbiter, target);
         let e = &nav.initial_error;
         let mut rng = stream(mission.seed, INITIAL_ERROR_STREAM);
@@ -247,6 +250,7 @@ impl Fsw {
                         .map(|c| c.index + 1)
                         .max()
                         .unwrap_or(0),
+                    radar_boresight_body,
                 )?),
                 None => None,
             },

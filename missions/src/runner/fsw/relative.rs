@@ -54,6 +54,8 @@ pub(crate) struct RelativeChannel {
     tracking: bool,
     in_reach: bool,
     next_radar: SimTime,
+    /// The orbiter maneuver in progress: (start time s, total sensed delta-v then, ECI m/s).
+    maneuver: Option<(f64, Vector3<f64>)>,
 }
 
 /// The outcome of one radar frame as telemetry reports it.
@@ -101,6 +103,7 @@ impl RelativeChannel {
             tracking: false,
             in_reach: true,
             next_radar: SimTime::ZERO,
+            maneuver: None,
         }
         .with_reach())
     }
@@ -215,8 +218,14 @@ impl RelativeChannel {
             let p = f.vehicle(Vehicle::Primary);
             inertial.set_orbit(p.r_eci_m, p.v_eci_mps);
         }
+        if inertial.used_delta_v && self.maneuver.is_none() {
+            self.maneuver = Some((t_s, inertial.delta_v_total_eci()));
+        }
         if maneuver_done {
             f.maneuver_completed(t_s, false);
+            if let Some((t0, dv0)) = self.maneuver.take() {
+                f.maneuver_executed((inertial.delta_v_total_eci() - dv0).norm(), t_s - t0);
+            }
         }
         self.update_reach();
         Ok(())

@@ -22,13 +22,14 @@ use super::control::Control;
 use crate::error::MissionError;
 use crate::model::rendezvous::{PHASES, RendezvousSettings};
 use crate::model::{BurnTarget, FlightCommand, PlannedCommand, Propulsion};
+use gnc::attitude::quat::q_eci_to_lvlh;
 use gnc::nav::powered::InertialState;
 use gnc::proximity::{BrakingPhase, BrakingSequencer, RelativeParameters, StationKeeper};
 use gnc::rendezvous::{
     OrbitState, RendezvousPlan, Schedule, TargetingCall, TargetingConfig, plan_rendezvous,
     skylab_table2,
 };
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use sim::time::SimTime;
 use vehicles::model::VehicleModel;
@@ -131,6 +132,13 @@ pub(crate) struct Sequencer {
     /// Counters.
     pub summary: RendezvousSummary,
     ended: bool,
+    /// The radar's boresight, body axes (unit; `None`: no radar, no pointing).
+    boresight_body: Option<Vector3<f64>>,
+    /// The radar pointing in force: the line of sight it was computed for (LVLH, unit);
+    /// `None` while the orbiter drifts free or a burn owns the attitude.
+    pointing: Option<Vector3<f64>>,
+    /// Next check of the pointing conditions while not pointing, s.
+    next_track_s: f64,
 }
 
 fn err(t_s: f64, what: &str) -> impl Fn(gnc::GncError) -> MissionError + '_ {
@@ -139,6 +147,31 @@ fn err(t_s: f64, what: &str) -> impl Fn(gnc::GncError) -> MissionError + '_ {
         what: what.to_string(),
         source,
     }
+}
+
+/// The body attitude relative to LVLH (`v_body = q * v_lvlh`) that puts the body vector
+/// `boresight_body` (unit) on `los_lvlh` (unit), with body +y as near the negative orbit
+/// normal (LVLH -z) as the boresight allows, else body +x as near the velocity direction
+/// (LVLH +y) (TRIAD). `None` for degenerate inputs.
+fn pointing_attitude(
+    boresight_body: &Vector3<f64>,
+    los_lvlh: &Vector3<f64>,
+) -> Option<UnitQuaternion<f64>> {
+    let (body2, lvlh2) = if boresight_body.y.abs() < 0.9 && los_lvlh.z.abs() < 0.9 {
+        (Vector3::y(), -Vector3::z())
+    } else {
+        (Vector3::x(), Vector3::y())
+    };
+    let triad = |a: &Vector3<f64>, b: &Vector3<f64>| -> Option<Matrix3<f64>> {
+        let t1 = a.try_normalize(0.0)?;
+        let t2 = t1.cross(b).try_normalize(1e-9)?;
+        Some(Matrix3::from_columns(&[t1, t2, t1.cross(&t2)]))
+    };
+    let m_body = triad(boresight_body, &body2)?;
+    let m_lvlh = triad(los_lvlh, &lvlh2)?;
+    // v_body = M_body M_lvlh^T v_lvlh
+    let r = Rotation3::from_matrix_unchecked(m_body * m_lvlh.transpose());
+    Some(UnitQuaternion::from_rotation_matrix(&r))
 }
 
 fn maneuver_number(name: &str) -> Option<usize> {
@@ -159,7 +192,13 @@ fn maneuver_number(name: &str) -> Option<usize> {
 impl Sequencer {
     /// The sequencer of `s`; `first_index` is the first command index free of the file's
     /// `[[flight_plan]]` entries.
-    pub fn new(s: &RendezvousSettings, first_index: usize) -> Result<Self, MissionError> {
+    /// `boresight_body` is the rendezvous radar's boresight in body axes (radar pointing,
+    /// `track_range`).
+    pub fn new(
+        s: &RendezvousSettings,
+        first_index: usize,
+        boresight_body: Option<Vector3<f64>>,
+    ) -> Result<Self, MissionError> {
         Ok(Sequencer {
             cfg: skylab_table2(&s.profile),
             braking: BrakingSequencer::new(s.braking).map_err(err(0.0, "braking"))?,
@@ -179,6 +218,9 @@ impl Sequencer {
             reports: Vec::new(),
             summary: RendezvousSummary::default(),
             ended: false,
+            boresight_body: boresight_body.and_then(|b| b.try_normalize(0.0)),
+            pointing: None,
+            next_track_s: 0.0,
         })
     }
 
@@ -198,6 +240,14 @@ impl Sequencer {
 
     /// The next time the sequencer must run (at or before `t`: now).
     pub fn next_wake(&self, t: SimTime) -> SimTime {
+        let own = self.next_wake_phases(t);
+        if self.ended || self.s.track_range_m.is_none() || self.pointing.is_some() {
+            return own;
+        }
+        own.min(SimTime::from_secs_f64(self.next_track_s.max(0.0)))
+    }
+
+    fn next_wake_phases(&self, t: SimTime) -> SimTime {
         if self.ended {
             return SimTime::from_ns(i64::MAX);
         }
@@ -440,7 +490,84 @@ impl Sequencer {
             self.maneuver(t, n, nav, know, ctl, ev)?;
         } else if matches!(name, "braking" | "station_keeping") && t_s >= self.next_proximity_s {
             self.next_proximity_s = t_s + self.s.proximity_cycle_s;
-            self.proximity(t, nav, know, ctl, ev)?;
+            self.proximity(t, nav, know, ctl, model, ev)?;
+        }
+        self.track(t, nav, know, ctl, model, ev)
+    }
+
+    /// Radar pointing between maneuvers (`track_range`): the seed leaves the coast attitude
+    /// to 9.8.4 (TBD); the Shuttle and Apollo flew rendezvous coasts with the tracking
+    /// sensor on the target so the relative filter (9.8.2) keeps its marks. When no burn owns
+    /// the attitude and the estimated range is below `track_range`, the DAP holds, in LVLH,
+    /// the attitude that puts the radar boresight on the estimated line of sight (a
+    /// fixed LVLH attitude rotates with the orbital rate, as the line of sight nearly does),
+    /// with body +y (the wing) on the negative orbit normal as far as the boresight allows
+    /// (in-plane pitch tracking); it is re-computed when the line of sight has moved
+    /// `track_retarget` off the boresight. The orbiter drifts free otherwise.
+    fn track(
+        &mut self,
+        t: SimTime,
+        nav: &InertialState,
+        know: &Knowledge,
+        ctl: &mut Control,
+        model: &VehicleModel,
+        ev: &mut Vec<(&'static str, String)>,
+    ) -> Result<(), MissionError> {
+        let t_s = t.secs();
+        let (Some(max_range), Some(b)) = (self.s.track_range_m, self.boresight_body) else {
+            return Ok(());
+        };
+        // The next check while not pointing (a wake of its own, see `next_wake`).
+        let due = t_s >= self.next_track_s;
+        if due {
+            self.next_track_s = t_s + self.s.proximity_cycle_s.max(10.0);
+        }
+        if ctl.burn_in_progress() {
+            // A burn owns the attitude; point again once it is done.
+            self.pointing = None;
+            return Ok(());
+        }
+        if self.ended || (self.pointing.is_none() && !due) {
+            return Ok(());
+        }
+        let Some((rt, _)) = know.target else {
+            return Ok(());
+        };
+        let q_lvlh = q_eci_to_lvlh(&nav.r_eci_m, &nav.v_eci_mps);
+        let los_eci = rt - nav.r_eci_m;
+        let range = los_eci.norm();
+        let Some(los_lvlh) = (q_lvlh * los_eci).try_normalize(0.0) else {
+            return Ok(());
+        };
+        if range > max_range {
+            if self.pointing.take().is_some() {
+                ctl.free_drift(model, t)?;
+                ev.push((
+                    "radar_pointing_end",
+                    format!("target beyond the tracking range ({range:.0} m): free drift"),
+                ));
+            }
+            return Ok(());
+        }
+        if let Some(p) = self.pointing
+            && p.dot(&los_lvlh).clamp(-1.0, 1.0).acos() < self.s.track_retarget_rad
+        {
+            return Ok(());
+        }
+        let Some(q_lvlh_to_body) = pointing_attitude(&b, &los_lvlh) else {
+            return Ok(());
+        };
+        let first = self.pointing.is_none();
+        self.pointing = Some(los_lvlh);
+        ctl.lvlh_hold(model, t, self.s.track_jets, q_lvlh_to_body)?;
+        if first {
+            ev.push((
+                "radar_pointing",
+                format!(
+                    "radar boresight on the estimated line of sight (range {range:.0} m, LVLH {:.3}, {:.3}, {:.3})",
+                    los_lvlh.x, los_lvlh.y, los_lvlh.z
+                ),
+            ));
         }
         Ok(())
     }
@@ -544,12 +671,14 @@ impl Sequencer {
         Ok(())
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn proximity(
         &mut self,
         t: SimTime,
         nav: &InertialState,
         know: &Knowledge,
         ctl: &mut Control,
+        model: &VehicleModel,
         ev: &mut Vec<(&'static str, String)>,
     ) -> Result<(), MissionError> {
         let t_s = t.secs();
@@ -564,6 +693,8 @@ impl Sequencer {
         let active = self.burn_open.is_some() || ctl.busy();
         let name = self.name(self.cur);
         let (command, events) = if name == "braking" {
+            self.braking
+                .set_braking_accel(ctl.weakest_translation_accel(model, self.s.jets, t_s)?);
             let out = self
                 .braking
                 .cycle(&p, active)
@@ -616,5 +747,32 @@ impl Sequencer {
             ));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pointing_attitude_puts_the_boresight_on_the_line_of_sight() {
+        // The orbiter's radar: body -z.
+        let b = -Vector3::z();
+        for los in [
+            Vector3::new(0.707, 0.701, 0.095),
+            Vector3::new(0.0, -1.0, 0.0),
+            Vector3::new(0.1, 0.0, 0.99),
+            Vector3::new(-0.3, 0.2, -0.93),
+        ] {
+            let los = los.normalize();
+            let q = pointing_attitude(&b, &los).expect("regular geometry");
+            assert!((q * los - b).norm() < 1e-12, "{los}");
+            // In-plane lines of sight keep the wing on the negative orbit normal.
+            if los.z.abs() < 0.2 {
+                let wing_lvlh = q.inverse() * Vector3::y();
+                assert!(wing_lvlh.dot(&-Vector3::z()) > 0.97, "{wing_lvlh}");
+            }
+        }
+        assert!(pointing_attitude(&Vector3::zeros(), &Vector3::x()).is_none());
     }
 }

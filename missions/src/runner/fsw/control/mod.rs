@@ -202,6 +202,12 @@ impl Control {
         self.burn.is_some() || self.next < self.plan.len()
     }
 
+    /// Whether a burn owns the attitude now (from its prethrust alignment to its end);
+    /// commands still to start do not.
+    pub fn burn_in_progress(&self) -> bool {
+        self.burn.is_some()
+    }
+
     /// Free drift (the DAP stops waking): the sequencer's long coasts between maneuvers,
     /// where holding an attitude at the DAP rate would only cost propellant and wall time.
     ///
@@ -209,6 +215,21 @@ impl Control {
     /// Jet selection of the DAP.
     pub fn free_drift(&mut self, model: &VehicleModel, t: SimTime) -> Result<(), MissionError> {
         self.set_mode(model, t, self.group, DapMode::FreeDrift)
+    }
+
+    /// Hold an attitude relative to LVLH (the sequencer's radar pointing); only between
+    /// burns (the caller checks [`Control::busy`]).
+    ///
+    /// # Errors
+    /// Jet selection of the DAP.
+    pub fn lvlh_hold(
+        &mut self,
+        model: &VehicleModel,
+        t: SimTime,
+        jets: JetGroup,
+        q_lvlh_to_body: UnitQuaternion<f64>,
+    ) -> Result<(), MissionError> {
+        self.set_mode(model, t, jets, DapMode::LvlhHold { q_lvlh_to_body })
     }
 
     /// The next time the executive must run.
@@ -231,8 +252,9 @@ impl Control {
         t
     }
 
-    /// Whether thrust may have acted in `(t0, t1]` (the navigation then integrates every
-    /// sensed delta-v).
+    /// Whether commanded thrust (an OMPS burn, an ACPS translation) may have acted in
+    /// `(t0, t1]` (the navigation then integrates every sensed delta-v; attitude pulses
+    /// alone do not count).
     pub fn thrusting(&self, t0: SimTime) -> bool {
         self.fired_until > t0
             || self
@@ -482,20 +504,46 @@ impl Control {
     /// Mean translation acceleration of a jet group's six translation sets, m/s^2 (the
     /// finite-burn estimate of an ACPS Lambert burn, whose direction is not known before it
     /// is targeted).
-    fn acps_accel(&self, model: &VehicleModel, g: JetGroup, t_s: f64) -> Result<f64, MissionError> {
+    /// The six translation accelerations of jet group `g` (body +-x, +-y, +-z) the flight
+    /// software expects from its jet table and mass estimate, those that exist, m/s^2.
+    fn translation_accels(
+        &self,
+        model: &VehicleModel,
+        g: JetGroup,
+        t_s: f64,
+    ) -> Result<Vec<f64>, MissionError> {
         let sel = self
             .mass
             .selector(model, &self.table)
             .map_err(control_err(t_s, "jet selection"))?;
-        let a: Vec<f64> = (0..3)
+        Ok((0..3)
             .flat_map(|k| [-1i8, 1].map(|u| sel.translation_accel(g, k, u)))
             .filter(|a| a.is_finite() && *a > 0.0)
-            .collect();
+            .collect())
+    }
+
+    fn acps_accel(&self, model: &VehicleModel, g: JetGroup, t_s: f64) -> Result<f64, MissionError> {
+        let a = self.translation_accels(model, g, t_s)?;
         Ok(if a.is_empty() {
             0.0
         } else {
             a.iter().sum::<f64>() / a.len() as f64
         })
+    }
+
+    /// The weakest translation acceleration of jet group `g`, m/s^2 (0 without jets): the
+    /// braking law's finite-burn lead (`gnc::proximity::BrakingConfig::braking_accel_mps2`).
+    ///
+    /// # Errors
+    /// Jet selection.
+    pub fn weakest_translation_accel(
+        &self,
+        model: &VehicleModel,
+        g: JetGroup,
+        t_s: f64,
+    ) -> Result<f64, MissionError> {
+        let a = self.translation_accels(model, g, t_s)?;
+        Ok(a.into_iter().reduce(f64::min).unwrap_or(0.0))
     }
 
     /// One cycle at `t` with the navigated state and what the IMU sensed since the last.
@@ -642,13 +690,15 @@ impl Control {
         }
         let mut timed_out = false;
         if b.stage == Stage::Translating {
-            let cfg = TranslationConfig {
-                deadband_m_s: self.settings.translation_deadband_m_s,
-            };
-            let done = b
-                .acps
-                .as_ref()
-                .is_some_and(|a| a.done(&nav.q_eci_to_body, &cfg));
+            // Done when the translation law has nothing left to fire: every axis inside the
+            // deadband or below half the smallest pulse the jets can give (a minimum
+            // impulse larger than the deadband window would otherwise limit-cycle).
+            let cycle = self.settings.dap(self.group).cycle_s;
+            let done = self.daps[gi(self.group)].is_some()
+                && self
+                    .translation_firings(&b, nav, cycle)
+                    .iter()
+                    .all(|f| *f == AxisFiring::OFF);
             timed_out = t_s - b.t_translate_s > self.settings.translation_timeout_s;
             if done || timed_out {
                 b.stage = Stage::Done;
@@ -675,6 +725,32 @@ impl Control {
         Ok(())
     }
 
+    /// The translation firings of an ACPS translation for the remaining delta-v
+    /// (`gnc::control::translation`), with the largest minimum on-time of the group's
+    /// translation jets.
+    fn translation_firings(&self, b: &Burn, nav: &InertialState, cycle_s: f64) -> [AxisFiring; 3] {
+        let g = self.group;
+        let (Some(a), Some(dap)) = (b.acps.as_ref(), self.daps[gi(g)].as_ref()) else {
+            return [AxisFiring::OFF; 3];
+        };
+        let remaining = a.remaining_body(&nav.q_eci_to_body);
+        let min_on = (0..3)
+            .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
+            .flat_map(|(k, u)| dap.selector().translation_set(g, k, u).jets.clone())
+            .map(|j| dap.selector().min_on_time(j))
+            .fold(0.0, f64::max);
+        translation_command_for(
+            dap.selector(),
+            g,
+            &remaining,
+            min_on,
+            cycle_s,
+            &TranslationConfig {
+                deadband_m_s: self.settings.translation_deadband_m_s,
+            },
+        )
+    }
+
     fn dap_step(
         &mut self,
         t: SimTime,
@@ -687,28 +763,7 @@ impl Control {
         let g = self.group;
         let cycle = self.settings.dap(g).cycle_s;
         let translation = match self.burn.as_ref() {
-            Some(b) if b.stage == Stage::Translating => {
-                let remaining = b
-                    .acps
-                    .as_ref()
-                    .map_or(Vector3::zeros(), |a| a.remaining_body(&nav.q_eci_to_body));
-                let dap = self.daps[gi(g)].as_ref().expect("active DAP exists");
-                let min_on = (0..3)
-                    .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
-                    .flat_map(|(k, u)| dap.selector().translation_set(g, k, u).jets.clone())
-                    .map(|j| dap.selector().min_on_time(j))
-                    .fold(0.0, f64::max);
-                translation_command_for(
-                    dap.selector(),
-                    g,
-                    &remaining,
-                    min_on,
-                    cycle,
-                    &TranslationConfig {
-                        deadband_m_s: self.settings.translation_deadband_m_s,
-                    },
-                )
-            }
+            Some(b) if b.stage == Stage::Translating => self.translation_firings(b, nav, cycle),
             _ => [AxisFiring::OFF; 3],
         };
         let input = DapInput {
@@ -750,7 +805,13 @@ impl Control {
             holding && self.hold_converged,
             propellant_kg,
         );
-        self.fired_until = self.fired_until.max(until);
+        // Translation firings make the navigation integrate every sensed delta-v; attitude
+        // pulses alone (nominally couples) go through its accelerometer threshold test, as
+        // the Shuttle's coasting navigation did: integrating every cycle of a long attitude
+        // hold would integrate the accelerometer bias with them.
+        if o.translation.iter().any(|f| f.u != 0) {
+            self.fired_until = self.fired_until.max(until);
+        }
         out.jets = Some(o.jets);
         self.next_dap = t + SimTime::from_secs_f64(cycle);
         Ok(())
