@@ -48,7 +48,7 @@ pub use flight_plan::{
     PlanFrameName, PropulsionName,
 };
 
-pub use rendezvous::{BrakingModeName, HoldSpec, RendezvousSection};
+pub use rendezvous::{BrakingModeName, DockingSpec, HoldSpec, RendezvousSection};
 
 pub use navigation::{
     BiasName, FilterOptionName, InitialErrorSpec, InitialWSpec, InitializationName,

@@ -6,6 +6,7 @@
 //! first, then relative to each folder above it (so `"../vehicles/orbiter.toml"` from
 //! `missions/` and the repository-root form `"vehicles/orbiter.toml"` both work).
 
+mod docking;
 mod flight_plan;
 mod mc_values;
 mod monte_carlo;

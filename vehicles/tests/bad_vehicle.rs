@@ -330,7 +330,7 @@ fn regress_bad_vehicle_docking_lights_axes_not_normal() {
         Ok(s) => s,
         Err(e) => panic!("{}: {e}", path.display()),
     };
-    let from = "y_axis = [0, 0, -1]";
+    let from = "y_axis = [0, 1, 0]";
     assert!(good.contains(from));
     let t = good.replacen(from, "y_axis = [-1, 0, 0]", 1);
     let d = match load_vehicle_str(&t, Path::new("vehicles/skylab.toml")) {

@@ -16,7 +16,19 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 const R0: Vector3<f64> = Vector3::new(7.0e6, 0.0, 0.0);
 const Z: Vector3<f64> = Vector3::new(0.0, 0.0, 0.0);
 
-/// The shipped Skylab layout: rho 0.5 m, source 1 at (27.16, 0, -2.0) m, X_T = -x, Y_T = -z.
+/// The shipped Skylab layout (vehicles/skylab.toml): rho 0.3 m, source 1 at
+/// (26.85, -0.775, 0.096) m, X_T = -x, Y_T = +y.
+fn shipped_lights() -> DockingLights {
+    DockingLights::new(
+        0.3,
+        Vector3::new(26.85, -0.775, 0.096),
+        -Vector3::x(),
+        Vector3::y(),
+    )
+}
+
+/// A test layout (the former shipped one): rho 0.5 m, source 1 at (27.16, 0, -2.0) m,
+/// X_T = -x, Y_T = -z.
 fn lights() -> DockingLights {
     DockingLights::new(
         0.5,
@@ -69,7 +81,7 @@ fn regress_docking_shipped_layout_is_the_seed_layout() {
     let Some(l) = m.docking_lights else {
         panic!("skylab has no docking lights")
     };
-    assert_eq!(l.rho_m, 0.5);
+    assert_eq!(l.rho_m, 0.3);
     let p = l.positions_body_m;
     let d = |i: usize, j: usize| (p[i] - p[j]).norm() / l.rho_m;
     // 9.10.1 derived distances: r_12 0.4, r_13 1, r_14 2.5, r_32 0.83099, r_34 2.07747 (rho).
@@ -85,7 +97,12 @@ fn regress_docking_shipped_layout_is_the_seed_layout() {
     // Sources 1, 2, 4 collinear; X_T along -x (into Skylab).
     assert!((p[1] - p[0]).cross(&(p[3] - p[0])).norm() < 1e-12);
     assert!((l.c_t_to_body.column(0) - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
-    assert_eq!(p, lights().positions_body_m);
+    assert_eq!(p, shipped_lights().positions_body_m);
+    // Z_T is the drogue's -up: the docking law's roll goal is the mechanism's.
+    let Some(port) = m.docking.as_ref() else {
+        panic!()
+    };
+    assert!((l.c_t_to_body.column(2) + port.up_body).norm() < 1e-12);
     // The seed's z_T (source 1 to the target hatch) from the drogue position.
     let Some(port) = m.docking else { panic!() };
     let z_t = l.from_source_1_t(&port.position_body_m);

@@ -40,10 +40,11 @@ pub struct RendezvousSection {
     /// (insertion, NC1, NC2, NCC, NSR, TPI, MC1, MC2, braking, station_keeping). The
     /// midcourses follow `midcourses`.
     pub phases: Located<Vec<Located<String>>>,
-    /// t_i of NC1: the time of the first maneuver.
-    pub nc1: Located<Quantity<Time>>,
-    /// t_TPI: the planned TPI time (the elevation search starts there).
-    pub tpi: Located<Quantity<Time>>,
+    /// t_i of NC1: the time of the first maneuver (required with the targeting phases).
+    pub nc1: Option<Located<Quantity<Time>>>,
+    /// t_TPI: the planned TPI time (the elevation search starts there; required with the
+    /// targeting phases).
+    pub tpi: Option<Located<Quantity<Time>>>,
     /// dh_NCC: height below the target at NCC.
     pub dh_ncc: Option<Located<Quantity<Length>>>,
     /// dh_TPI: coelliptic height at NSR and TPI.
@@ -83,4 +84,51 @@ pub struct RendezvousSection {
     pub station_keeping: Located<Quantity<Time>>,
     /// Proximity flight-software cycle.
     pub proximity_cycle: Option<Located<Quantity<Time>>>,
+    /// The automatic docking phase (required when "docking" is a phase).
+    pub docking: Option<Located<DockingSpec>>,
+}
+
+/// `[rendezvous.docking]`: the automatic docking phase (9.10.1 docking navigation, 9.10.2
+/// docking control law). Omitted values are the seed's (part3 section 7).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DockingSpec {
+    /// Control cycle: one docking-sensor frame and one law update per cycle.
+    pub cycle: Located<Quantity<Time>>,
+    /// Overall timeout of the phase (event "docking_timeout").
+    pub timeout: Located<Quantity<Time>>,
+    /// Station-keeping point, probe to port on the approach axis (seed 150 ft).
+    pub standoff: Option<Located<Quantity<Length>>>,
+    /// Phase 1 time limit to the station-keeping point (seed 300 s).
+    pub phase1_timeout: Option<Located<Quantity<Time>>>,
+    /// Station-keeping hold before Phase 2 (seed: "brief"; law default 30 s).
+    pub station_hold: Option<Located<Quantity<Time>>>,
+    /// Phase 2 rate-limiting zone, lower closing speed (seed 0.05 ft/s).
+    pub closing_low: Option<Located<Quantity<Speed>>>,
+    /// Upper closing speed (seed 0.1 ft/s).
+    pub closing_high: Option<Located<Quantity<Speed>>>,
+    /// Closing speed aimed at (seed 0.075 ft/s).
+    pub closing_aim: Option<Located<Quantity<Speed>>>,
+    /// Coast distance d before contact: the law's rate-limiting zone (seed 5 ft).
+    pub coast_distance: Option<Located<Quantity<Length>>>,
+    /// The flight software stops firing at this probe distance (default coast_distance).
+    pub handover_distance: Option<Located<Quantity<Length>>>,
+    /// Probe lateral deadband (seed 1 ft).
+    pub probe_deadband: Option<Located<Quantity<Length>>>,
+    /// Inner probe deadband (law default 0.1 ft).
+    pub probe_inner_deadband: Option<Located<Quantity<Length>>>,
+    /// Probe and c.g. lateral rate deadband (law default 0.05 ft/s).
+    pub lateral_rate_deadband: Option<Located<Quantity<Speed>>>,
+    /// Misalignment budget kept for the probe deadband (law default 1 ft).
+    pub cg_deadband_reserve: Option<Located<Quantity<Length>>>,
+    /// Relative-roll deadband in Phase 2 (seed 2 deg).
+    pub roll_deadband: Option<Located<Quantity<Angle>>>,
+    /// Docking-navigation rate differencing over this many cycles (f; default 5).
+    pub rate_cycles: Option<Located<f64>>,
+    /// Jet group of the law's firings (default primary).
+    pub jets: Option<Located<JetGroupName>>,
+    /// Fraction of the jet table's accelerations the law assumes, 0 < f <= 1 (default 1).
+    pub authority_fraction: Option<Located<f64>>,
+    /// Jet group of the rate hold during the coast (default vernier).
+    pub coast_jets: Option<Located<JetGroupName>>,
 }

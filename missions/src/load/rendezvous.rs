@@ -73,14 +73,19 @@ fn phases(
             Some(why.to_string()),
         ))
     };
-    for m in ["insertion", "NC1", "NC2", "NCC", "NSR", "TPI"] {
-        need(
-            m,
-            "insertion and NC1, NC2, NCC, NSR, TPI: Table 2 plans the five maneuvers together",
-        )?;
+    // A sequence may start at a proximity phase (braking, station keeping, docking): then
+    // nothing is planned. Any targeting phase needs the whole Table 2 plan.
+    let planned = out.iter().any(|&i| maneuver_phase(PHASES[i]));
+    if planned {
+        for m in ["insertion", "NC1", "NC2", "NCC", "NSR", "TPI"] {
+            need(
+                m,
+                "insertion and NC1, NC2, NCC, NSR, TPI: Table 2 plans the five maneuvers together",
+            )?;
+        }
     }
     let mcs = out.iter().filter(|&&i| PHASES[i].starts_with("MC")).count();
-    if mcs != n_mc {
+    if planned && mcs != n_mc {
         return Err(src.at(
             list.span.clone(),
             format!("{K}.phases"),
@@ -89,10 +94,22 @@ fn phases(
         ));
     }
     let has = |name: &str| out.iter().any(|&i| PHASES[i] == name);
-    if has("station_keeping") && !has("braking") {
+    let first = out.first().map(|&i| PHASES[i]);
+    if has("station_keeping") && !has("braking") && first != Some("station_keeping") {
         need("braking", "station keeping starts where braking ends")?;
     }
+    if has("docking") && !has("station_keeping") && first != Some("docking") {
+        need(
+            "station_keeping",
+            "docking starts from the station-keeping point",
+        )?;
+    }
     Ok(out)
+}
+
+/// The 9.8.1.1 targeting phases (insertion, NC1 ... MCn).
+fn maneuver_phase(name: &str) -> bool {
+    !matches!(name, "braking" | "station_keeping" | "docking" | "end")
 }
 
 fn engines(
@@ -165,11 +182,34 @@ pub(crate) fn rendezvous(
             )
         })?;
     let d = SkylabProfile::default();
-    let nc1 = sim_time(src, &r.nc1, &format!("{K}.nc1"), "nc1", false)?.secs();
-    let tpi = sim_time(src, &r.tpi, &format!("{K}.tpi"), "tpi", false)?.secs();
-    if tpi <= nc1 || tpi >= duration.secs() {
+    // nc1 and tpi matter only to a sequence that plans (one with the targeting phases).
+    let planned = r.phases.value.iter().any(|p| maneuver_phase(&p.value));
+    let time_of = |q: &Option<Located<vehicles::units::Quantity<vehicles::units::Time>>>,
+                   name: &str,
+                   default: f64|
+     -> Result<f64, D> {
+        match q {
+            Some(q) => Ok(sim_time(src, q, &format!("{K}.{name}"), name, false)?.secs()),
+            None if !planned => Ok(default),
+            None => Err(src.at(
+                sec.span.clone(),
+                format!("{K}.{name}"),
+                format!("missing {name}"),
+                Some(format!(
+                    "{name}: the targeting phases (insertion ... TPI) need it"
+                )),
+            )),
+        }
+    };
+    let nc1 = time_of(&r.nc1, "nc1", 0.0)?;
+    let tpi = time_of(&r.tpi, "tpi", d.t_tpi_s)?;
+    if let Some(tq) = r
+        .tpi
+        .as_ref()
+        .filter(|_| tpi <= nc1 || tpi >= duration.secs())
+    {
         return Err(src.at(
-            r.tpi.span.clone(),
+            tq.span.clone(),
             format!("{K}.tpi"),
             format!(
                 "TPI at {} s is not between NC1 ({} s) and the mission's end",
@@ -256,6 +296,7 @@ pub(crate) fn rendezvous(
         ..d
     };
     let phase_list = phases(src, &r.phases, profile.midcourse_fractions.len())?;
+    let has_docking = phase_list.iter().any(|&i| PHASES[i] == "docking");
     let mut holds = Vec::new();
     for (j, h) in r.hold.iter().enumerate() {
         let key = format!("{K}.hold[{j}]");
@@ -364,5 +405,17 @@ pub(crate) fn rendezvous(
         )?
         .secs(),
         proximity_cycle_s: prox,
+        docking: match (&r.docking, has_docking) {
+            (Some(d), _) => Some(super::docking::docking(src, d, vehicles, target)?),
+            (None, true) => {
+                return Err(src.at(
+                    r.phases.span.clone(),
+                    format!("{K}.phases"),
+                    "phase \"docking\" has no [rendezvous.docking] table",
+                    Some("a [rendezvous.docking] table (missions/README.md)".to_string()),
+                ));
+            }
+            (None, false) => None,
+        },
     })
 }

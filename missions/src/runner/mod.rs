@@ -186,6 +186,9 @@ fn execute(
             (Outcome::Failed { error: text }, t)
         }
     };
+    if let Some(f) = fsw.as_mut() {
+        f.close(t_end, &vehicles);
+    }
     let messages = recorder.finish()?;
 
     Ok(Summary {

@@ -6,6 +6,7 @@
 //! way gives that axis in [`DockingNavConfig::docking_axis_body`], and the operating cone is
 //! measured about it.
 
+pub mod filter;
 pub mod ident;
 pub mod layout;
 pub mod solve;

@@ -25,6 +25,9 @@
 //! and no sensor is sampled.
 
 mod control;
+mod docking;
+mod docking_nav;
+mod docking_telemetry;
 mod inertial;
 mod relative;
 mod rendezvous;
@@ -33,6 +36,9 @@ mod sensors;
 mod telemetry;
 mod windows;
 
+pub use docking::DockingReport;
+pub use docking_nav::DockingNavSummary;
+pub use docking_telemetry::{DOCKING_NAV, DOCKING_NAV_NAME, docking_nav_topic};
 pub use report::{InertialNavSummary, MarkCounts, NavSummary, RadarSummary, RelativeNavSummary};
 pub use telemetry::{
     NAV_INERTIAL, NAV_INERTIAL_NAME, NAV_MARKS, NAV_MARKS_NAME, NAV_RELATIVE, NAV_RELATIVE_NAME,
@@ -99,6 +105,14 @@ pub struct Fsw {
     burn_truth_start: Option<Vector3<f64>>,
     /// Truth harness: Lambert aim points to check (arrival, report index, target, offset).
     aim_checks: Vec<(SimTime, usize, usize, Vector3<f64>)>,
+    /// Docking navigation (the docking phase), if the orbiter has a docking sensor.
+    docking_nav: Option<docking_nav::DockingNavChannel>,
+    /// This cycle's docking-navigation solution, for the docking phase.
+    docking_fresh: Option<gnc::nav::docking::DockingSolution>,
+    /// Truth harness: |error| and estimated range of the last docking solution, m.
+    docking_nav_error: Option<(f64, f64)>,
+    /// Sensed velocity change since the last docking frame, ECI, m/s.
+    docking_dv_eci: Vector3<f64>,
 }
 
 fn vec3(v: &Vector3<f64>) -> [f64; 3] {
@@ -164,6 +178,19 @@ impl Fsw {
         let nav = mission.navigation;
         let name = vehicles[orbiter].name.clone();
         let sensors = Sensors::new(&vehicles[orbiter], &name, mission.seed);
+        let docking_nav = match (
+            mission.rendezvous.as_ref().and_then(|r| r.docking),
+            target,
+            sensors.docking_mount(),
+        ) {
+            (Some(d), Some(ti), Some(mount)) => Some(docking_nav::DockingNavChannel::new(
+                vehicles[orbiter].model,
+                vehicles[ti].model,
+                mount,
+                d.rate_cycles,
+            )?),
+            _ => None,
+        };
         let truth = Truth::take(vehicles, orbiter, target);
         let e = &nav.initial_error;
         let mut rng = stream(mission.seed, INITIAL_ERROR_STREAM);
@@ -253,6 +280,10 @@ impl Fsw {
             target_uplink: truth.target.map(|ts| (0.0, ts.r_eci + tr, ts.v_eci + tv)),
             burn_truth_start: None,
             aim_checks: Vec::new(),
+            docking_nav,
+            docking_fresh: None,
+            docking_nav_error: None,
+            docking_dv_eci: Vector3::zeros(),
         }))
     }
 
@@ -371,6 +402,7 @@ impl Fsw {
                 }
             }
         }
+        self.docking_frame(t, &sensed, &truth, vehicles, recorder)?;
         let commands = self.control_cycle(t, mission, &sensed, &truth, vehicles, recorder)?;
         self.t_prev = t;
         self.prev_truth = truth;
@@ -407,6 +439,16 @@ impl Fsw {
                 self.target_uplink,
                 truth,
             );
+            let mut know = know;
+            know.docking = Some(docking::DockingInputs {
+                solution: self.docking_fresh.take(),
+                omega_body: sensed.omega_body,
+                target_rate_body: self
+                    .docking_nav
+                    .as_ref()
+                    .and_then(|c| c.estimate)
+                    .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
+            });
             let phase_truth = phase_truth(vehicles, self.orbiter, self.target, truth);
             let names = [self.name.clone(), self.target_name.clone()];
             let mut ev = Vec::new();
@@ -424,8 +466,12 @@ impl Fsw {
                 recorder.event(t, kind, Some(&self.name), text)?;
             }
         }
+        let direct = ctl.take_direct_jets();
         if t < ctl.next_wake() {
-            return Ok(FswCommands::default());
+            return Ok(FswCommands {
+                jets: direct,
+                actions: Vec::new(),
+            });
         }
         // The target as the flight software knows it: the relative filter's estimate, else
         // the uplinked state; mode "truth" (DEBUG) is handed the true state.
@@ -493,9 +539,92 @@ impl Fsw {
             recorder.event(t, kind, Some(&self.name), text)?;
         }
         Ok(FswCommands {
-            jets: out.jets,
+            jets: out.jets.or(direct),
             actions: out.actions,
         })
+    }
+
+    /// The docking phase's sensor frame at `t`, when one is due: the docking sensor's
+    /// frame to docking navigation (rejected frames counted), the solution kept for the
+    /// phase's cycle, the frame to `/gnc/<vehicle>/docking_nav` with the true hatch vector.
+    fn docking_frame(
+        &mut self,
+        t: SimTime,
+        sensed: &control::Sensed,
+        truth: &Truth,
+        vehicles: &[VehicleSim],
+        recorder: &mut Recorder,
+    ) -> Result<(), FswError> {
+        self.docking_fresh = None;
+        self.docking_dv_eci += sensed.dv_eci;
+        let due = self
+            .sequencer
+            .as_ref()
+            .and_then(|q| q.docking.as_ref())
+            .is_some_and(|d| d.frame_due(t));
+        let (Some(chan), Some(ti), true) = (self.docking_nav.as_mut(), self.target, due) else {
+            return Ok(());
+        };
+        let (o, tv) = (&vehicles[self.orbiter], &vehicles[ti]);
+        let (Some(lights), Some(port_o), Some(port_t)) = (
+            tv.model.docking_lights.as_ref(),
+            o.model.docking.as_ref(),
+            tv.model.docking.as_ref(),
+        ) else {
+            return Ok(());
+        };
+        let com_o = o.mass_properties().com_body_m;
+        let com_t = tv.mass_properties().com_body_m;
+        let Some(frame) = self
+            .sensors
+            .docking_frame(t.secs(), truth, &com_o, &com_t, lights)
+        else {
+            return Ok(());
+        };
+        let q = self.inertial.state().q_eci_to_body;
+        let dv_body = q * std::mem::take(&mut self.docking_dv_eci);
+        let com_fsw = self
+            .control
+            .as_ref()
+            .map_or(com_o, |c| c.com_body_m(o.model));
+        let lever = port_o.position_body_m - com_fsw;
+        let sol = chan.process(&frame, &sensed.omega_body, &dv_body, &lever)?;
+        // Truth harness: r_S = target port - orbiter port, orbiter body axes.
+        let point = |s: &sim::body::RigidState, com: &Vector3<f64>, p: &Vector3<f64>| {
+            s.r_eci + s.q_eci_to_body.inverse() * (p - com)
+        };
+        let true_hatch = truth.target.map(|ts| {
+            let d = point(&ts, &com_t, &port_t.position_body_m)
+                - point(&truth.orbiter, &com_o, &port_o.position_body_m);
+            truth.orbiter.q_eci_to_body * d
+        });
+        if let (Some(s), Some(h)) = (&sol, &true_hatch) {
+            self.docking_nav_error = Some(((s.r_hatch_body_m - h).norm(), s.r_hatch_body_m.norm()));
+        }
+        self.docking_fresh = sol;
+        if let Some(w) = recorder.writer() {
+            let start = Instant::now();
+            let msg = chan.message(
+                &self.name,
+                &self.target_name,
+                t.secs(),
+                true_hatch.map(|h| vec3(&h)),
+            );
+            docking_telemetry::write_docking_nav(w, t.ns(), &msg)?;
+            self.telemetry_wall += start.elapsed();
+        }
+        Ok(())
+    }
+
+    /// The run ended at `t`: close the rendezvous phase in progress (the hard dock ends the
+    /// run inside the docking phase).
+    pub fn close(&mut self, t: SimTime, vehicles: &[VehicleSim]) {
+        let truth = Truth::take(vehicles, self.orbiter, self.target);
+        let pt = phase_truth(vehicles, self.orbiter, self.target, &truth);
+        let names = [self.name.clone(), self.target_name.clone()];
+        if let Some(q) = self.sequencer.as_mut() {
+            q.close(t, &pt, &names);
+        }
     }
 
     /// Truth harness: the miss of each Lambert burn at its aim point, at the arrival time.
@@ -543,9 +672,19 @@ impl Fsw {
 
     /// The rendezvous sequence's phases and figures, if it ran.
     pub fn rendezvous(&self) -> Option<(Vec<PhaseReport>, RendezvousSummary)> {
-        self.sequencer
-            .as_ref()
-            .map(|q| (q.reports.clone(), q.summary.clone()))
+        self.sequencer.as_ref().map(|q| {
+            let mut summary = q.summary.clone();
+            summary.docking = q.docking.as_ref().map(|d| {
+                let mut r = d.report.clone();
+                if let Some(c) = self.docking_nav.as_ref() {
+                    r.nav = c.summary();
+                }
+                r.nav_error_last_m = self.docking_nav_error.map(|e| e.0);
+                r.nav_range_last_m = self.docking_nav_error.map(|e| e.1);
+                r
+            });
+            (q.reports.clone(), summary)
+        })
     }
 
     /// Autopilot statistics, if a flight plan ran.
@@ -824,8 +963,10 @@ impl Fsw {
                 .to_string(),
             "star-tracker IRU alignment is not in the loop: the attitude drifts with the gyros"
                 .to_string(),
-            "docking navigation is not in the loop".to_string(),
         ];
+        if self.docking_nav.is_none() {
+            notes.push("docking navigation is not in the loop".to_string());
+        }
         if !truth_mode && self.target.is_some() && self.relative.is_none() {
             notes.push("the orbiter has no rendezvous radar: relative navigation is off".into());
         }
@@ -855,6 +996,7 @@ fn knowledge(
         return rendezvous::Knowledge {
             target: truth.target.map(|ts| (ts.r_eci, ts.v_eci)),
             relative: None,
+            docking: None,
         };
     }
     let rel = &nav.relative;
@@ -882,11 +1024,16 @@ fn knowledge(
                     e.sigma_r_rel_lvlh_m.norm(),
                 )
             });
-            rendezvous::Knowledge { target, relative }
+            rendezvous::Knowledge {
+                target,
+                relative,
+                docking: None,
+            }
         }
         None => rendezvous::Knowledge {
             target: uplink.and_then(extrapolate),
             relative: None,
+            docking: None,
         },
     }
 }

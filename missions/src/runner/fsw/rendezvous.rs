@@ -14,11 +14,16 @@
 //! * station_keeping: trigger "braking complete" (the station-keeping zone reached, a range
 //!   and speed test); 9.9 `StationKeeper` for the configured time, then the sequence ends
 //!   (the hand-off to docking: event "station_keeping").
+//! * docking: the automatic docking phase (`super::docking`, `[rendezvous.docking]`).
+//!
+//! A sequence that starts after TPI (at braking, station keeping or docking) plans nothing:
+//! its first phase starts at once.
 //!
 //! Between maneuvers the orbiter drifts free (the DAP does not wake): coasts of hours cost
 //! no autopilot cycles. Events "phase_start"/"phase_end" name the phase in their text.
 
 use super::control::Control;
+use super::docking::{DockingInputs, DockingReport, DockingRun};
 use crate::error::MissionError;
 use crate::model::rendezvous::{PHASES, RendezvousSettings};
 use crate::model::{BurnTarget, FlightCommand, PlannedCommand, Propulsion};
@@ -86,6 +91,8 @@ pub(crate) struct Knowledge {
     pub target: Option<(Vector3<f64>, Vector3<f64>)>,
     /// The relative filter's estimate at `t`: (r_rel_lvlh, v_rel_lvlh, RSS position sigma).
     pub relative: Option<(Vector3<f64>, Vector3<f64>, f64)>,
+    /// Docking navigation and the gyro rate this cycle (the docking phase).
+    pub docking: Option<DockingInputs>,
 }
 
 /// Summary of the sequencer's work.
@@ -103,6 +110,9 @@ pub struct RendezvousSummary {
     pub station_keeping_reached: bool,
     /// Proximity translation commands (braking, station keeping).
     pub proximity_burns: u32,
+    /// The docking phase's figures, if it ran.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub docking: Option<DockingReport>,
 }
 
 /// The sequencer.
@@ -131,6 +141,10 @@ pub(crate) struct Sequencer {
     /// Counters.
     pub summary: RendezvousSummary,
     ended: bool,
+    /// The first phase has started.
+    started: bool,
+    /// The docking phase, once started.
+    pub docking: Option<DockingRun>,
 }
 
 fn err(t_s: f64, what: &str) -> impl Fn(gnc::GncError) -> MissionError + '_ {
@@ -179,6 +193,8 @@ impl Sequencer {
             reports: Vec::new(),
             summary: RendezvousSummary::default(),
             ended: false,
+            started: false,
+            docking: None,
         })
     }
 
@@ -209,8 +225,11 @@ impl Sequencer {
                 .min(SimTime::from_ns(i64::MAX / 2))
                 .max(SimTime::ZERO)
         };
-        if self.plan.is_none() {
+        if !self.started {
             return t;
+        }
+        if name == "docking" && !self.done {
+            return self.docking.as_ref().map_or(t, DockingRun::next_wake);
         }
         if matches!(name, "braking" | "station_keeping") {
             return at(self.next_proximity_s);
@@ -368,11 +387,17 @@ impl Sequencer {
         if self.ended {
             return Ok(());
         }
-        if self.plan.is_none() {
+        if !self.started {
+            self.started = true;
             self.start_phase(t_s, truth, ev);
-            self.solve(t_s, nav, know, 1, ev)?;
-            self.done = true;
-            self.done_at_s = t_s;
+            if self.name(self.cur) == "insertion" {
+                self.solve(t_s, nav, know, 1, ev)?;
+                self.done = true;
+                self.done_at_s = t_s;
+            } else {
+                self.next_proximity_s = t_s;
+                self.entered(t_s, model, ev)?;
+            }
         }
         // A burn of this phase finished?
         if let Some(i) = self.burn_open
@@ -421,16 +446,7 @@ impl Sequencer {
             }
             self.start_phase(t_s, truth, ev);
             self.next_proximity_s = t_s;
-            if self.name(self.cur) == "station_keeping" {
-                self.summary.station_keeping_reached = true;
-                ev.push((
-                    "station_keeping",
-                    format!(
-                        "station keeping at the hold point {:.0} m on the approach axis (hand-off to docking)",
-                        self.s.station_keeping.hold_point_lvlh_m.norm()
-                    ),
-                ));
-            }
+            self.entered(t_s, model, ev)?;
         }
         let name = self.name(self.cur);
         if let Some(n) = maneuver_number(name)
@@ -441,8 +457,60 @@ impl Sequencer {
         } else if matches!(name, "braking" | "station_keeping") && t_s >= self.next_proximity_s {
             self.next_proximity_s = t_s + self.s.proximity_cycle_s;
             self.proximity(t, nav, know, ctl, ev)?;
+        } else if let Some(run) = self.docking.as_mut().filter(|_| name == "docking")
+            && run.cycle(t, know.docking.as_ref(), ctl, model, ev)?
+        {
+            self.done = true;
+            self.done_at_s = t_s;
         }
         Ok(())
+    }
+
+    /// A proximity phase was entered at `t_s`.
+    fn entered(
+        &mut self,
+        t_s: f64,
+        model: &VehicleModel,
+        ev: &mut Vec<(&'static str, String)>,
+    ) -> Result<(), MissionError> {
+        match self.name(self.cur) {
+            "station_keeping" => {
+                self.summary.station_keeping_reached = true;
+                ev.push((
+                    "station_keeping",
+                    format!(
+                        "station keeping at the hold point {:.0} m on the approach axis (hand-off to docking)",
+                        self.s.station_keeping.hold_point_lvlh_m.norm()
+                    ),
+                ));
+            }
+            "docking" => {
+                let d = self.s.docking.ok_or(MissionError::Control {
+                    t_s,
+                    what: "docking phase".into(),
+                    source: gnc::GncError::InvalidInput {
+                        routine: "rendezvous",
+                        name: "[rendezvous.docking]",
+                        value: f64::NAN,
+                        reason: "missing (the loader requires it)",
+                    },
+                })?;
+                self.docking = Some(DockingRun::new(d, model, t_s)?);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// The run ended at `t` inside a phase: close its report (the hard dock ends the run
+    /// in the docking phase).
+    pub fn close(&mut self, t: SimTime, truth: &PhaseTruth, names: &[String; 2]) {
+        if self.ended || !self.started {
+            return;
+        }
+        let mut ev = Vec::new();
+        self.end_phase(t.secs(), truth, names, &mut ev);
+        self.ended = true;
     }
 
     fn maneuver(

@@ -5,11 +5,13 @@
 //! sensor frames (or, in mode "truth", the true states themselves).
 
 use crate::runner::VehicleSim;
-use gnc::io::{ImuSample, RadarMeasurement, RadarMount};
+use gnc::io::{DockingSensorFrame, DockingSensorMount, ImuSample, RadarMeasurement, RadarMount};
 use nalgebra::{UnitQuaternion, Vector3};
 use sim::body::RigidState;
 use sim::random::stream;
 use vehicles::dynamics::IDX_DV;
+use vehicles::model::DockingLights;
+use vehicles::sensors::docking_sensor::DockingSensor;
 use vehicles::sensors::imu::Imu;
 use vehicles::sensors::radar::Radar;
 use vehicles::sensors::stream_name;
@@ -43,6 +45,8 @@ pub(crate) struct Sensors {
     pub imu: Option<Imu>,
     /// Rendezvous radar, if the vehicle has one.
     pub radar: Option<Radar>,
+    /// Docking sensor (9.10.1), if the vehicle has one.
+    pub docking: Option<DockingSensor>,
 }
 
 impl Sensors {
@@ -58,6 +62,9 @@ impl Sensors {
                 .radar
                 .as_ref()
                 .map(|spec| Radar::new(spec, stream(seed, &stream_name(name, "radar")))),
+            docking: s.docking_sensor.as_ref().map(|spec| {
+                DockingSensor::new(spec, stream(seed, &stream_name(name, "docking_sensor")))
+            }),
         }
     }
 
@@ -91,6 +98,38 @@ impl Sensors {
         let radar = self.radar.as_mut()?;
         let target = now.target.as_ref()?;
         Some(radar.sample(t_s, &now.orbiter, com_body_m, target))
+    }
+
+    /// One docking-sensor frame of the target's lights (`com_body_m`: each vehicle's centre
+    /// of mass, body frame); `None` without a docking sensor or without a target.
+    pub fn docking_frame(
+        &mut self,
+        t_s: f64,
+        now: &Truth,
+        com_body_m: &Vector3<f64>,
+        target_com_body_m: &Vector3<f64>,
+        lights: &DockingLights,
+    ) -> Option<DockingSensorFrame> {
+        let sensor = self.docking.as_mut()?;
+        let target = now.target.as_ref()?;
+        Some(sensor.sample(
+            t_s,
+            &now.orbiter,
+            com_body_m,
+            target,
+            target_com_body_m,
+            lights,
+        ))
+    }
+
+    /// The docking-sensor mount as docking navigation uses it (relative to the body
+    /// reference point, as the hatch vector is: no mass-properties dependence).
+    pub fn docking_mount(&self) -> Option<DockingSensorMount> {
+        let spec = self.docking.as_ref()?.spec();
+        Some(DockingSensorMount {
+            q_body_to_sensor: spec.mount.q_body_to_sensor,
+            position_body_m: spec.mount.position_body_m,
+        })
     }
 
     /// The radar mount as navigation uses it: the antenna relative to the centre of mass

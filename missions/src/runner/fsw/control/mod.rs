@@ -118,6 +118,8 @@ pub(crate) struct Control {
     /// Sensed delta-v and time since the last TVC pass (the FSW may wake in between).
     pass_dv_eci: Vector3<f64>,
     pass_dt_s: f64,
+    /// Jet commands of a law that fires the jets itself (the docking law), for this cycle.
+    direct_jets: Option<Vec<(usize, f64)>>,
 }
 
 fn gi(g: JetGroup) -> usize {
@@ -182,6 +184,7 @@ impl Control {
             last_dap: None,
             pass_dv_eci: Vector3::zeros(),
             pass_dt_s: 0.0,
+            direct_jets: None,
         })
     }
 
@@ -209,6 +212,98 @@ impl Control {
     /// Jet selection of the DAP.
     pub fn free_drift(&mut self, model: &VehicleModel, t: SimTime) -> Result<(), MissionError> {
         self.set_mode(model, t, self.group, DapMode::FreeDrift)
+    }
+
+    /// Jet authority of `group` from the jet table and the mass model: translation and
+    /// angular acceleration per body axis and sense (`[axis][0]` negative, `[axis][1]`
+    /// positive; m/s^2, rad/s^2) and the longest minimum on-time of the group's jets, s.
+    ///
+    /// # Errors
+    /// Jet selection.
+    pub fn jet_authority(
+        &self,
+        model: &VehicleModel,
+        group: JetGroup,
+        t_s: f64,
+    ) -> Result<([[f64; 2]; 3], [[f64; 2]; 3], f64), MissionError> {
+        let sel = self
+            .mass
+            .selector(model, &self.table)
+            .map_err(control_err(t_s, "jet selection"))?;
+        let trans = std::array::from_fn(|k| [-1i8, 1].map(|u| sel.translation_accel(group, k, u)));
+        let rot = std::array::from_fn(|k| [-1i8, 1].map(|u| sel.control_accel(group, k, u)));
+        let min_on = (0..3)
+            .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
+            .flat_map(|(k, u)| {
+                let t = sel.translation_set(group, k, u).jets.iter();
+                t.chain(sel.rotation_set(group, k, u).jets.iter())
+                    .copied()
+                    .collect::<Vec<_>>()
+            })
+            .map(|j| sel.min_on_time(j))
+            .fold(0.0, f64::max);
+        Ok((trans, rot, min_on))
+    }
+
+    /// The flight software's centre-of-mass estimate, body axes, m.
+    pub fn com_body_m(&self, model: &VehicleModel) -> Vector3<f64> {
+        self.mass.properties(model).com_body_m
+    }
+
+    /// Fire a law's own rotation and translation firings (body axes, on-times from `t`)
+    /// through `JetSelector::combine` for a cycle of `cycle_s`: the DAP drifts (it is set
+    /// to free drift), the propellant is charged to the mass model. Returns the
+    /// propellant, kg; the jets go out with this cycle's commands.
+    ///
+    /// # Errors
+    /// Jet selection.
+    pub fn fire_direct(
+        &mut self,
+        model: &VehicleModel,
+        t: SimTime,
+        group: JetGroup,
+        rotation: &[AxisFiring; 3],
+        translation: &[AxisFiring; 3],
+        cycle_s: f64,
+    ) -> Result<f64, MissionError> {
+        if self.dap_active {
+            self.set_mode(model, t, group, DapMode::FreeDrift)?;
+        }
+        let sel = self
+            .mass
+            .selector(model, &self.table)
+            .map_err(control_err(t.secs(), "jet selection"))?;
+        let jets = sel.combine(group, rotation, translation, cycle_s);
+        let mut kg = 0.0;
+        let mut until = t;
+        for &(j, on) in &jets {
+            kg += self.mass.jet_fired(model, j, on);
+            self.jet_on_time_s[j] += on;
+            until = until.max(t + SimTime::from_secs_f64(on));
+        }
+        self.fired_until = self.fired_until.max(until);
+        self.direct_jets = Some(jets);
+        Ok(kg)
+    }
+
+    /// Hold the body rate `omega_body` (rad/s) with the coast DAP and `group`'s jets
+    /// (`DapMode::InertialRateHold`: attitude ignored).
+    ///
+    /// # Errors
+    /// Jet selection.
+    pub fn hold_rate(
+        &mut self,
+        model: &VehicleModel,
+        t: SimTime,
+        group: JetGroup,
+        omega_body: Vector3<f64>,
+    ) -> Result<(), MissionError> {
+        self.set_mode(model, t, group, DapMode::InertialRateHold { omega_body })
+    }
+
+    /// The direct firings of this cycle ([`Self::fire_direct`]), once.
+    pub fn take_direct_jets(&mut self) -> Option<Vec<(usize, f64)>> {
+        self.direct_jets.take()
     }
 
     /// The next time the executive must run.

@@ -1,0 +1,90 @@
+//! End-to-end: the closed-loop final approach (issue 6, point 4;
+//! missions/docking_approach.toml). From station keeping 1000 ft behind Skylab, the
+//! orbiter's flight software flies the automatic docking phase on docking navigation alone
+//! (docking sensor -> 9.10.1 docking navigation -> docking filter -> 9.10.2 docking law ->
+//! jets) and hands over to the probe-and-drogue contact segment 5.5 ft out.
+//!
+//! Checked: Phase 1 reaches the 150 ft station within its 300 s (part3 7.7), Phase 2 runs,
+//! the hand-over happens, the contact segment arms and first contact is within the seed's
+//! closing band (0.05-0.1 ft/s) and lateral limit (1 ft) and roll limit (2 deg) (7.9), with
+//! docking navigation accurate at the hand-over and agreeing with the truth on the closing
+//! speed. NOT yet achieved (printed, not asserted; see missions/README.md): the pitch/yaw
+//! misalignment at first contact is far above 2 deg (the orbiter keeps the pitch rate the
+//! final braking gave it through the coast) and the attempt bounces off instead of docking.
+//! Run with `--nocapture` for the figures.
+
+use missions::load::load_mission;
+use missions::runner::run_mission_headless;
+use missions::summary::{Outcome, Summary};
+use std::path::Path;
+use std::time::Instant;
+
+const FT: f64 = 0.3048;
+
+fn fly(file: &str) -> (Summary, f64) {
+    let m = load_mission(Path::new(file)).expect("shipped mission loads");
+    let wall = Instant::now();
+    let s = run_mission_headless(&m, &mut |_, _| {}, &mut |_| {}).expect("run");
+    assert_eq!(s.outcome, Outcome::Completed, "{file}: {:?}", s.outcome);
+    (s, wall.elapsed().as_secs_f64())
+}
+
+#[test]
+fn e2e_docking_approach_reaches_contact_within_the_seed_closing_and_lateral_limits() {
+    let (s, wall) = fly("missions/docking_approach.toml");
+    let r = s.rendezvous.clone().expect("the rendezvous sequence ran");
+    let d = r.docking.clone().expect("the docking phase ran");
+    let c = s.contact.clone().expect("the contact segment armed");
+    println!("docking phase: {d:#?}");
+    println!("contact: {c:#?}");
+    println!("sim {:.1} s, wall {wall:.1} s", s.sim_time_s);
+    // The phases: station keeping, then docking.
+    let names: Vec<&str> = s.phases.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["station_keeping", "docking"], "{names:?}");
+    let dock = &s.phases[1];
+    println!(
+        "docking phase: {:.0} s, orbiter propellant {:.1} kg (phase report), law {:.1} kg",
+        dock.duration_s, dock.vehicles[0].propellant_kg, d.propellant_kg
+    );
+    // Phase 1: the 150 ft station within 300 s of the phase start (7.7).
+    let p1 = d.phase1_s.expect("phase 1 reached the station");
+    println!("phase 1: station keeping at 150 ft after {p1:.1} s");
+    assert!(p1 <= 300.0 && d.phase1_within_limit, "phase 1 took {p1} s");
+    assert!(d.phase2_after_s.is_some(), "{d:?}");
+    assert_eq!(d.outcome, "coast_to_contact", "{d:?}");
+    assert!(
+        d.nav.solved > 1000 && d.nav.filter_accepted > 1000,
+        "{:?}",
+        d.nav
+    );
+    // Docking navigation at the hand-over (the last solution the law flew on).
+    let err = d.nav_error_last_m.expect("a docking-navigation solution");
+    let range = d.nav_range_last_m.unwrap();
+    println!("docking navigation error at the hand-over: {err:.4} m at {range:.2} m");
+    assert!(err < 0.01, "nav error {err} m at {range} m");
+    // First contact (7.9): closing in 0.05-0.1 ft/s, lateral at the probe <= 1 ft, roll <= 2 deg.
+    let closing = c.closing_speed_m_s.expect("first contact");
+    let est = d.closing_speed_estimate_m_s.unwrap();
+    let mis = c.misalignment_deg.unwrap();
+    println!(
+        "first contact: closing {:.4} ft/s (FSW estimate at the hand-over {:.4} ft/s), lateral {:.3} ft, misalignment {:.2?} deg, roll {:.2} deg, outcome {}",
+        closing / FT,
+        est / FT,
+        c.lateral_miss_m.unwrap() / FT,
+        mis,
+        c.roll_deg.unwrap(),
+        c.outcome
+    );
+    assert!(
+        (0.05 * FT..=0.1 * FT).contains(&closing),
+        "closing {} ft/s",
+        closing / FT
+    );
+    assert!(c.lateral_miss_m.unwrap() <= FT, "{c:?}");
+    assert!(c.roll_deg.unwrap().abs() <= 2.0, "{c:?}");
+    assert!(
+        (est - closing).abs() < 0.05 * FT,
+        "estimate {est} m/s, true {closing} m/s"
+    );
+    assert!(d.propellant_kg > 0.0);
+}
