@@ -91,8 +91,13 @@ fn e2e_rendezvous_sequence_errors_are_located() {
         ),
         (
             "\"braking\", \"station_keeping\"",
+            "\"braking\", \"berthing\"",
+            "unknown phase \"berthing\"",
+        ),
+        (
+            "\"braking\", \"station_keeping\"",
             "\"braking\", \"docking\"",
-            "unknown phase \"docking\"",
+            "the sequence has no phase \"station_keeping\"",
         ),
         (
             "phase = \"MC2\"",

@@ -11,7 +11,10 @@
 //!    (module `relative`);
 //! 3. a radar frame when one is due, to the AIR or to gnc's `RelativeNav`; its marks go to
 //!    telemetry;
-//! 4. at the telemetry rate, the estimates against truth (module `telemetry`).
+//! 4. in the rendezvous phase "docking", a due docking-sensor frame to 9.10.1 docking
+//!    navigation and the docking filter (module `docking_nav`), whose estimate the phase
+//!    (module `docking`) flies the 9.10.2 law on;
+//! 5. at the telemetry rate, the estimates against truth (module `telemetry`).
 //!
 //! It then says when it next needs to run: its short `cycle` while a timeline command may
 //! be acting, its `coast_cycle` otherwise (a coast of hours costs one wake-up a minute),

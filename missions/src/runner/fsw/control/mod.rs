@@ -33,6 +33,9 @@ use serde::{Deserialize, Serialize};
 use sim::time::SimTime;
 use vehicles::model::{MAX_TANKS, VehicleModel};
 
+/// A figure per body axis and sense (`[axis][0]` negative, `[axis][1]` positive).
+pub(crate) type AxisSenses = [[f64; 2]; 3];
+
 /// What the IMU (or, in mode "truth", the ideal IMU) sensed over the last cycle.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Sensed {
@@ -225,7 +228,7 @@ impl Control {
         model: &VehicleModel,
         group: JetGroup,
         t_s: f64,
-    ) -> Result<([[f64; 2]; 3], [[f64; 2]; 3], f64), MissionError> {
+    ) -> Result<(AxisSenses, AxisSenses, f64), MissionError> {
         let sel = self
             .mass
             .selector(model, &self.table)
