@@ -54,14 +54,17 @@ fn e2e_control_acps_burn_reaches_commanded_delta_v() {
     assert!(nav.residual_final_m_s <= ACCURACY_M_S, "{nav:?}");
 }
 
+/// 0.001 ft/s, the seed's guidance residual v_g at cut-off (9.7.3, Higgins' STS equations).
+const SEED_RESIDUAL_M_S: f64 = 0.001 * 0.3048;
+
 #[test]
 fn e2e_control_omps_burn_cuts_off_and_reaches_commanded_delta_v() {
     let s = fly("missions/oms_burn.toml", NavigationMode::Truth);
     let b = only_burn(&s);
     let err = b.true_dv_error_m_s.unwrap();
     println!(
-        "OMPS 30 m/s, ideal IMU: |v_g| at cut-off command {:.4} m/s, after tail-off {:.5} m/s, \
-         final {:.5} m/s, true error {err:.5} m/s",
+        "OMPS 30 m/s, ideal IMU: |v_g| at cut-off command {:.4} m/s, after tail-off {:.2e} m/s, \
+         final {:.2e} m/s, true error {err:.2e} m/s",
         b.vg_at_cutoff_m_s.unwrap(),
         b.residual_after_tail_off_m_s.unwrap(),
         b.residual_final_m_s
@@ -70,15 +73,28 @@ fn e2e_control_omps_burn_cuts_off_and_reaches_commanded_delta_v() {
     // The cut-off is commanded inside the last 0.1 s TVC pass: |v_g| then is at most a
     // pass of thrust (about 0.06 m/s).
     assert!(b.vg_at_cutoff_m_s.unwrap() < 0.07, "{b:?}");
-    // The residual after the tail-off (mostly across the thrust axis: the TVC steering's
-    // time constant is 1/K_S = 10 s) is nulled by ACPS; the seed's 0.001 ft/s guidance
-    // residual is not met by the cut-off alone (figure printed above).
-    assert!(b.residual_after_tail_off_m_s.unwrap() < 0.01, "{b:?}");
+    // 9.7.3 cross-product steering through the 9.7.4.2 rate loop, t_go on the part of v_g
+    // along the thrust: the guidance residual after the tail-off (before any ACPS nulling)
+    // is the seed's 0.001 ft/s.
+    assert!(
+        b.residual_after_tail_off_m_s.unwrap() < SEED_RESIDUAL_M_S,
+        "{b:?}"
+    );
     assert!(b.residual_final_m_s <= ACCURACY_M_S, "{b:?}");
     assert!(err <= ACCURACY_M_S, "{b:?}");
     let nav = only_burn(&fly("missions/oms_burn.toml", NavigationMode::Navigated));
     let err = nav.true_dv_error_m_s.unwrap();
-    println!("OMPS 30 m/s, modelled IMU: true delta-v error {err:.5} m/s");
+    println!(
+        "OMPS 30 m/s, modelled IMU: |v_g| after tail-off {:.2e} m/s, true delta-v error \
+         {err:.5} m/s",
+        nav.residual_after_tail_off_m_s.unwrap()
+    );
+    // With the modelled IMU (gyro and accelerometer quanta, 50 ug bias) the navigated
+    // residual is 1e-4 to 4e-4 m/s over seeds: within the 9.7.4.2 burn accuracy.
+    assert!(
+        nav.residual_after_tail_off_m_s.unwrap() < ACCURACY_M_S,
+        "{nav:?}"
+    );
     assert!(err < 0.05, "{nav:?}");
 }
 

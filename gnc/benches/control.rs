@@ -13,7 +13,8 @@ use gnc::attitude::memo::minimum_maneuver;
 use gnc::control::coast_dap::{CoastDap, CoastDapConfig, DapInput, DapMode};
 use gnc::control::jet_select::{AxisFiring, JetGroup};
 use gnc::control::phase_plane::{FixedTvcAutopilot, PhasePlaneConstants};
-use gnc::control::tvc_gimbal::{GimbalTvc, GimbalTvcConfig, TrimEstimate};
+use gnc::control::tvc_gimbal::{GimbalTvc, GimbalTvcConfig, TrimEstimate, TvcSteering};
+use gnc::guidance::steering::omega_c;
 use gnc::study::attitude_maneuvers::StudyConfig;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use std::hint::black_box;
@@ -85,6 +86,22 @@ fn benches(c: &mut Criterion) {
     let smb = Matrix3::identity();
     c.bench_function("tvc_gimbal_rate_loop", |b| {
         b.iter(|| black_box(tvc.rate_loop(black_box(&rates), black_box(&dv), black_box(&smb))))
+    });
+
+    // The same pass steered by 9.7.3 cross-product steering (omega_c in body axes).
+    let mut cfg = GimbalTvcConfig::seed();
+    cfg.steering = TvcSteering::Commanded;
+    let mut tvc = GimbalTvc::new(cfg);
+    tvc.initialize(&Vector3::new(100.0, 0.0, 0.0), &TrimEstimate::default());
+    tvc.engine_trim();
+    tvc.ignite(&Vector3::zeros());
+    let vg = Vector3::new(30.0, 0.0, 0.01);
+    c.bench_function("tvc_gimbal_cross_product_pass", |b| {
+        b.iter(|| {
+            let w = smb * omega_c(black_box(&dv), black_box(&vg), 0.2);
+            tvc.command_rates(&w);
+            black_box(tvc.rate_loop(black_box(&rates), black_box(&dv), black_box(&smb)))
+        })
     });
 
     // Jet merge alone.

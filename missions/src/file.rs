@@ -45,7 +45,7 @@ mod rendezvous;
 
 pub use flight_plan::{
     AimSpec, ControlSection, DapSpec, FlightCommandName, FlightPlanEntry, JetGroupName,
-    PlanFrameName, PropulsionName,
+    PlanFrameName, PropulsionName, TvcSteeringName,
 };
 
 pub use rendezvous::{BrakingModeName, HoldSpec, RendezvousSection};

@@ -14,7 +14,7 @@ pub mod navigation;
 pub mod rendezvous;
 
 pub use flight_plan::{
-    BurnTarget, ControlSettings, FlightCommand, PlanFrame, PlannedCommand, Propulsion,
+    BurnTarget, ControlSettings, FlightCommand, OmpsSteering, PlanFrame, PlannedCommand, Propulsion,
 };
 
 pub use navigation::{

@@ -235,3 +235,51 @@ fn bad_control_negative_deadband() {
         want("\"-1 deg\"", "control.primary.attitude_deadband", "", ""),
     );
 }
+
+#[test]
+fn regress_control_steering_keys_load() {
+    let t = edit(
+        "translation_deadband = \"0.0017 m/s\"",
+        "translation_deadband = \"0.0017 m/s\"\ntvc_steering = \"external_delta_v\"\n\
+         k_steer = \"0.3 rad/s\"\nsteer_start = \"1 s\"\nsteer_cutoff = \"4 s\"\n\
+         thrust_offset_start = \"5 s\"",
+    );
+    let m = match load_mission_str(&t, &mission_path()) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    assert_eq!(
+        m.control.tvc_steering,
+        missions::model::OmpsSteering::ExternalDeltaV
+    );
+    assert!((m.control.k_steer_rad_s - 0.3).abs() < 1e-15);
+    assert_eq!(
+        (
+            m.control.steer_start_s,
+            m.control.steer_cutoff_s,
+            m.control.thrust_offset_start_s
+        ),
+        (1.0, 4.0, 5.0)
+    );
+}
+
+#[test]
+fn bad_control_zero_k_steer() {
+    let t = edit(
+        "translation_deadband = \"0.0017 m/s\"",
+        "translation_deadband = \"0.0017 m/s\"\nk_steer = \"0 rad/s\"",
+    );
+    run(&t, want("\"0 rad/s\"", "control.k_steer", "", ""));
+}
+
+#[test]
+fn bad_control_unknown_steering_law() {
+    let t = edit(
+        "translation_deadband = \"0.0017 m/s\"",
+        "translation_deadband = \"0.0017 m/s\"\ntvc_steering = \"apollo\"",
+    );
+    run(
+        &t,
+        want("\"apollo\"", "control.tvc_steering", "", "cross_product"),
+    );
+}

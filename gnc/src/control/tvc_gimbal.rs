@@ -15,6 +15,15 @@
 //!   `E_A = U_VGO x (K_S V_G - A)`, `RATE = K_A [SMB] E_A`, pitch and yaw components limited
 //!   to `K_RL`.
 //!
+//! **Steering from guidance** ([`TvcSteering::Commanded`]): instead of its own 2-s loop the
+//! rate loop may fly pitch and yaw rate commands set every pass by the caller
+//! ([`GimbalTvc::command_rates`], limited to `K_RL`), e.g. the 9.7.3 cross-product steering
+//! command omega_c (digest part2 3.5) resolved into body axes, the 9.7.3 checklist's "frame
+//! transformation of omega_c to the autopilot". The External Delta-V loop's velocity
+//! dynamics, `s^2 + K_A |A| s + K_A |A| K_S = 0` (about 0.072 rad/s, zeta 0.36 for this
+//! vehicle's 0.6 m/s^2), are slower than a 50-s burn, which leaves millimetres per second
+//! across the thrust at cut-off; the 9.7.3 law points the thrust along `v_g`.
+//!
 //! **The A_S sign** (digest section 5.7, flagged \[AMBIGUOUS, important\]): the OCR prints
 //! `A_S = A x U_VGO`, `E_A = A_C - A_S`, which feeds the sensed acceleration back with the
 //! wrong sign (positive feedback: the stated law is `theta'_C = K_A (K_S V_z - A_z)`, i.e.
@@ -130,6 +139,18 @@ pub enum AccelFeedbackSign {
     AsPrinted,
 }
 
+/// Where the rate loop's pitch and yaw rate commands come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TvcSteering {
+    /// The seed's 9.7.4.2 steering loop (every 2 s, External Delta-V):
+    /// `E_A = U_VGO x (K_S V_G - A)`, `RATE = K_A [SMB] E_A`. Default.
+    ExternalDeltaV,
+    /// Rate commands set by the caller every pass ([`GimbalTvc::command_rates`]): the 9.7.3
+    /// guidance's omega_c transformed to body axes (9.7.3 checklist: "frame transformation
+    /// of omega_c to the autopilot"). The internal steering pass does not run.
+    Commanded,
+}
+
 /// Which OMPS engines burn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EngineSet {
@@ -173,6 +194,8 @@ pub struct GimbalTvcConfig {
     pub command_limit_rad: f64,
     /// Sign of the A_S term.
     pub accel_feedback: AccelFeedbackSign,
+    /// Source of the rate commands (seed: its own steering loop).
+    pub steering: TvcSteering,
     /// Engines burning.
     pub engines: EngineSet,
 }
@@ -196,6 +219,7 @@ impl GimbalTvcConfig {
             ignition_rate_gain: 0.5,
             command_limit_rad: 4f64.to_radians(),
             accel_feedback: AccelFeedbackSign::Corrected,
+            steering: TvcSteering::ExternalDeltaV,
             engines: EngineSet::Both,
         }
     }
@@ -379,6 +403,24 @@ impl GimbalTvc {
         s.phase = TvcPhase::Burning;
     }
 
+    /// The deflection commands at the current trims (`delta_TRIM` of each channel, mixed
+    /// as in ENGINE TRIM): where the engines point when the rate loop is at rest, i.e. the
+    /// thrust direction that balances the moment about the centre of mass.
+    #[must_use]
+    pub fn trim_commands(&self) -> GimbalCommands {
+        let s = self.state;
+        self.mix(s.trim_p, s.trim_y, s.trim_r)
+    }
+
+    /// Rate commands from outside ([`TvcSteering::Commanded`]): body rates (rad/s), of which
+    /// the pitch (y) and yaw (z) components become `theta'_C` and `psi'_C`, limited to
+    /// `K_RL` (the seed's limit on its own steering commands, 9.7.4.2 section 5.4).
+    pub fn command_rates(&mut self, rate_body: &Vector3<f64>) {
+        let rl = self.cfg.k_rl;
+        self.state.rate_cmd_p = rate_body.y.clamp(-rl, rl);
+        self.state.rate_cmd_y = rate_body.z.clamp(-rl, rl);
+    }
+
     /// STEERING (every 2 s during the burn), with the delta-v sensed over the last steering
     /// period `dv_sm` (stable member, m/s) and the stable-member-to-body matrix `smb`:
     /// `V_G -= dV`, `A = dV/T`, `E_A = U_VGO x (K_S V_G - A)` (corrected sign),
@@ -432,7 +474,7 @@ impl GimbalTvc {
         };
         s.dv_accum += dv_sm;
         s.t_steer -= c.rate_period_s;
-        if s.t_steer <= 1e-9 {
+        if s.t_steer <= 1e-9 && c.steering == TvcSteering::ExternalDeltaV {
             s.t_steer = c.steer_period_s;
             let dv = s.dv_accum;
             s.dv_accum = Vector3::zeros();
@@ -532,6 +574,47 @@ mod tests {
         tvc3.state.v_g = Vector3::new(100.0, 0.0, 0.0);
         tvc3.steering(&Vector3::new(0.0, 0.0, 0.02), &Matrix3::identity());
         assert!(tvc3.state.rate_cmd_p < 0.0);
+    }
+
+    #[test]
+    fn commanded_rates_are_limited_and_replace_the_steering_pass() {
+        let mut cfg = GimbalTvcConfig::seed();
+        cfg.steering = TvcSteering::Commanded;
+        let mut tvc = GimbalTvc::new(cfg);
+        tvc.initialize(&Vector3::new(100.0, 0.0, 0.0), &TrimEstimate::default());
+        tvc.ignite(&Vector3::zeros());
+        tvc.command_rates(&Vector3::new(0.3, 1e-3, -1.0));
+        assert_eq!(tvc.state.rate_cmd_p, 1e-3);
+        assert_eq!(tvc.state.rate_cmd_y, -cfg.k_rl);
+        // A whole 2-s steering period with a cross velocity the seed loop would steer on:
+        // the commands stay the caller's.
+        tvc.state.v_g = Vector3::new(100.0, 0.0, 1.0);
+        for _ in 0..25 {
+            tvc.rate_loop(
+                &Vector3::zeros(),
+                &Vector3::new(0.06, 0.0, 0.0),
+                &Matrix3::identity(),
+            );
+        }
+        assert_eq!(tvc.state.rate_cmd_p, 1e-3);
+        assert_eq!(tvc.state.rate_cmd_y, -cfg.k_rl);
+        // The seed loop on the same input replaces them.
+        let mut seed = tvc;
+        seed.cfg.steering = TvcSteering::ExternalDeltaV;
+        for _ in 0..25 {
+            seed.rate_loop(
+                &Vector3::zeros(),
+                &Vector3::new(0.06, 0.0, 0.0),
+                &Matrix3::identity(),
+            );
+        }
+        assert!(seed.state.rate_cmd_p < 0.0, "{}", seed.state.rate_cmd_p);
+        // The trim commands mix the trims only.
+        tvc.state.trim_p = 0.01;
+        tvc.state.trim_r = 0.002;
+        tvc.state.dd_p = 0.5;
+        let t = tvc.trim_commands();
+        assert!((t.pitch_left - 0.008).abs() < 1e-15 && (t.pitch_right - 0.012).abs() < 1e-15);
     }
 
     #[test]

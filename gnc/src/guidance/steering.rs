@@ -128,6 +128,20 @@ pub fn time_to_go(
     k_tgo(vg, dv, v_exh_mps) * (vg.dot(dv) / dv.norm_squared()).abs() * dt_cycle_s - dt_tailoff_s
 }
 
+/// 9.7.3 cross-product steering command (digest 3.5):
+/// omega_c = -k_steer (v_g x Dv) / (|v_g| |Dv|) = k_steer (unit(Dv) x unit(v_g)), inertial
+/// (the frame of its inputs); `thrust_dir` is the sensed Delta-v or any vector along the
+/// thrust. Zero when either vector vanishes.
+#[must_use]
+pub fn omega_c(thrust_dir: &Vector3<f64>, vg: &Vector3<f64>, k_steer: f64) -> Vector3<f64> {
+    let (dn, gn) = (thrust_dir.norm(), vg.norm());
+    if dn > 0.0 && gn > 0.0 {
+        -k_steer * vg.cross(thrust_dir) / (gn * dn)
+    } else {
+        Vector3::zeros()
+    }
+}
+
 /// 9.7.3 cross-product steering routine (digest 3.5), one guidance cycle:
 /// v_g(t) = v_g(t - Delta t) - Delta v, t_go by `law` ([`TgoLaw`]; `dt_cycle_s` is the
 /// interval over which Delta v was sensed), and
@@ -175,15 +189,37 @@ pub fn cross_product_steering(
     }
     let vg_eci = vg_prev_eci - dv_sensed_eci;
     let t_go_s = law.time_to_go(&vg_eci, dv_sensed_eci, dt_cycle_s, v_exh_mps, dt_tailoff_s);
-    let vg_mag = vg_eci.norm();
-    let omega_c_eci = if vg_mag > 0.0 {
-        -k_steer * vg_eci.cross(dv_sensed_eci) / (vg_mag * dv_mag)
-    } else {
-        Vector3::zeros()
-    };
+    let omega_c_eci = omega_c(dv_sensed_eci, &vg_eci, k_steer);
     Ok(SteeringOutput {
         vg_eci,
         t_go_s,
         omega_c_eci,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn omega_c_turns_the_thrust_toward_v_g() {
+        // Thrust along x, v_g tilted toward +z: turn about -y (x toward z), k_steer sin.
+        let w = omega_c(
+            &Vector3::new(2.0, 0.0, 0.0),
+            &Vector3::new(1.0, 0.0, 0.01),
+            0.2,
+        );
+        let s = 0.01 / (1.0f64 + 1e-4).sqrt();
+        assert!((w - Vector3::new(0.0, -0.2 * s, 0.0)).norm() < 1e-15, "{w}");
+        let turned = nalgebra::Rotation3::new(w * 1e-3) * Vector3::x();
+        assert!(turned.z > 0.0);
+        assert_eq!(
+            omega_c(&Vector3::zeros(), &Vector3::x(), 0.2),
+            Vector3::zeros()
+        );
+        assert_eq!(
+            omega_c(&Vector3::x(), &Vector3::zeros(), 0.2),
+            Vector3::zeros()
+        );
+    }
 }

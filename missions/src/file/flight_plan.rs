@@ -146,4 +146,25 @@ pub struct ControlSection {
     pub residual_threshold: Option<Located<Quantity<Speed>>>,
     /// Longest time residual nulling or an ACPS burn may take before it is abandoned.
     pub translation_timeout: Option<Located<Quantity<Time>>>,
+    /// OMPS burn steering: "cross_product" (9.7.3) or "external_delta_v" (9.7.4.2's own).
+    pub tvc_steering: Option<Located<TvcSteeringName>>,
+    /// 9.7.3 k_steer: rate command per unit sine of the thrust-direction error.
+    pub k_steer: Option<Located<Quantity<AngularRate>>>,
+    /// 9.7.3 Delta t_t2: time after ignition at which steering starts.
+    pub steer_start: Option<Located<Quantity<Time>>>,
+    /// 9.7.3 Delta t_cut-off: t_go below which steering stops.
+    pub steer_cutoff: Option<Located<Quantity<Time>>>,
+    /// Cross-product steering: the sensed thrust direction's offset is averaged from this
+    /// long after ignition.
+    pub thrust_offset_start: Option<Located<Quantity<Time>>>,
+}
+
+/// OMPS burn steering laws (`control.tvc_steering`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TvcSteeringName {
+    /// 9.7.3 cross-product steering through the 9.7.4.2 rate loop.
+    CrossProduct,
+    /// 9.7.4.2's own External Delta-V steering loop.
+    ExternalDeltaV,
 }

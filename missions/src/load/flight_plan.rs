@@ -7,11 +7,11 @@ use super::state::frame_to_body_321;
 use super::timeline::forbidden as forbid;
 use crate::file::{
     ControlSection, DapSpec, FlightCommandName, FlightPlanEntry, JetGroupName, PlanFrameName,
-    PropulsionName,
+    PropulsionName, TvcSteeringName,
 };
 use crate::model::{
-    BurnTarget, ControlSettings, FlightCommand, MissionVehicle, PlanFrame, PlannedCommand,
-    Propulsion, Role,
+    BurnTarget, ControlSettings, FlightCommand, MissionVehicle, OmpsSteering, PlanFrame,
+    PlannedCommand, Propulsion, Role,
 };
 use gnc::control::coast_dap::CoastDapConfig;
 use gnc::control::jet_select::JetGroup;
@@ -521,5 +521,33 @@ pub(crate) fn control(
         3600.0,
     )?
     .secs();
+    if let Some(l) = &c.tvc_steering {
+        out.tvc_steering = match l.value {
+            TvcSteeringName::CrossProduct => OmpsSteering::CrossProduct,
+            TvcSteeringName::ExternalDeltaV => OmpsSteering::ExternalDeltaV,
+        };
+    }
+    out.k_steer_rad_s = quantity(src, &c.k_steer, "control.k_steer", out.k_steer_rad_s, false)?;
+    out.steer_start_s = quantity(
+        src,
+        &c.steer_start,
+        "control.steer_start",
+        out.steer_start_s,
+        true,
+    )?;
+    out.steer_cutoff_s = quantity(
+        src,
+        &c.steer_cutoff,
+        "control.steer_cutoff",
+        out.steer_cutoff_s,
+        true,
+    )?;
+    out.thrust_offset_start_s = quantity(
+        src,
+        &c.thrust_offset_start,
+        "control.thrust_offset_start",
+        out.thrust_offset_start_s,
+        true,
+    )?;
     Ok(out)
 }

@@ -92,6 +92,18 @@ pub struct PlannedCommand {
     pub index: usize,
 }
 
+/// How OMPS burns steer (`control.tvc_steering`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OmpsSteering {
+    /// 9.7.3 cross-product steering (digest 3.5): omega_c = k_steer (unit(thrust) x
+    /// unit(v_g)), transformed to body axes and flown by the 9.7.4.2 rate loop, from
+    /// `steer_start_s` after ignition until t_go < `steer_cutoff_s` (digest 3.8 steps 6, 8).
+    /// Default.
+    CrossProduct,
+    /// 9.7.4.2's own External Delta-V steering loop (every 2 s).
+    ExternalDeltaV,
+}
+
 /// Autopilot and burn constants (`[control]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControlSettings {
@@ -110,13 +122,30 @@ pub struct ControlSettings {
     pub precision_aim_convergence_m: f64,
     /// 9.7.1.2 offset-target iteration limit (no value in the seed).
     pub precision_aim_iterations: u32,
+    /// OMPS burn steering law.
+    pub tvc_steering: OmpsSteering,
+    /// 9.7.3 k_steer, rad/s per unit sine of the thrust-direction error (no value in the
+    /// seed).
+    pub k_steer_rad_s: f64,
+    /// 9.7.3 Delta t_t2: steering starts this long after ignition, s (no value in the seed).
+    pub steer_start_s: f64,
+    /// 9.7.3 Delta t_cut-off: steering stops when t_go falls below it, s (no value in the
+    /// seed).
+    pub steer_cutoff_s: f64,
+    /// Cross-product steering: the mean offset of the sensed thrust direction from the one
+    /// the commanded deflections predict is averaged from this long after ignition (after
+    /// the ignition transient), s \[RECON].
+    pub thrust_offset_start_s: f64,
 }
 
 impl Default for ControlSettings {
     /// The recommended values of `gnc::control` (coast DAP module table; translation
     /// deadband 0.003 m/s = 0.01 ft/s, the seed's 9.7.4.2 burn accuracy; nulling above the
     /// same figure; 10 min timeout \[RECON\]; the 9.7.1.2 offset target to 1000 ft, the seed's
-    /// example, in at most 10 iterations \[RECON\]).
+    /// example, in at most 10 iterations \[RECON\]); OMPS burns with 9.7.3 cross-product
+    /// steering, k_steer 0.2 rad/s, Delta t_t2 2 s, Delta t_cut-off 3 s, thrust offset
+    /// averaged from 10 s \[RECON: the seed gives none of these; chosen from the oms_burn
+    /// residuals, see missions/oms_burn.toml]).
     fn default() -> Self {
         Self {
             primary: CoastDapConfig::primary(),
@@ -126,6 +155,11 @@ impl Default for ControlSettings {
             translation_timeout_s: 600.0,
             precision_aim_convergence_m: 1000.0 * 0.3048,
             precision_aim_iterations: 10,
+            tvc_steering: OmpsSteering::CrossProduct,
+            k_steer_rad_s: 0.2,
+            steer_start_s: 2.0,
+            steer_cutoff_s: 3.0,
+            thrust_offset_start_s: 10.0,
         }
     }
 }

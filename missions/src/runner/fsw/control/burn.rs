@@ -14,23 +14,34 @@
 //!    (the gimbals steer pitch and yaw and damp roll).
 //! 3. **Steering** every rate-loop pass (0.1 s): `v_g -= dv_sensed`; in Lambert mode `v_g`
 //!    is re-solved from the navigated state every steering pass (2 s) (the real-time
-//!    required-velocity mode); the TVC rate loop commands the gimbals.
-//! 4. **Cut-off**: when the time to go `t_go = (|v_g| - dv_tail)/a` (a: the sensed
-//!    acceleration averaged over the last passes; `dv_tail = a t_tail / 2`, the impulse of
-//!    the linear tail-off ramp) falls inside the next pass, the cut-off is commanded at
-//!    exactly `t + t_go`, inside the pass.
+//!    required-velocity mode). With `[control] tvc_steering = "cross_product"` (default) the
+//!    pass's pitch and yaw rate commands are the 9.7.3 cross-product steering command
+//!    `omega_c = k_steer unit(thrust) x unit(v_g)` (digest 3.5) in body axes (the 9.7.3
+//!    checklist's "frame transformation of omega_c to the autopilot"), from `steer_start`
+//!    (Delta t_t2) after ignition, zero once `t_go < steer_cutoff` (Delta t_cut-off, digest
+//!    3.8 step 8); the thrust direction is the trimmed thrust axis through the navigated
+//!    attitude plus the sensed direction's mean offset from it. With `"external_delta_v"`
+//!    the 9.7.4.2 steering loop of the TVC commands them every 2 s. The TVC rate loop
+//!    commands the gimbals.
+//! 4. **Cut-off**: when the time to go `t_go = (v_g' - dv_tail)/a` (cross-product steering:
+//!    `v_g'` the part of `v_g` along the pass's sensed delta-v, as 9.7.3's `v_g . Dv / |Dv|`,
+//!    the part across the thrust is not gained by burning longer; External Delta-V steering:
+//!    `v_g' = |v_g|`, 9.7.4.2 gives no t_go; a: the sensed acceleration fitted over the
+//!    last passes; `dv_tail = a t_tail / 2`, the impulse of the linear tail-off ramp) falls
+//!    inside the next pass, the cut-off is commanded at exactly `t + t_go`, inside the pass.
 //! 5. **Residual nulling** after the tail-off: a residual `|v_g|` above the threshold is
 //!    flown off by ACPS translation with attitude hold.
 
 use super::control_err;
-use super::hardware::{MassEstimate, burn_trim};
+use super::hardware::{MassEstimate, burn_trim, thrust_direction_body};
 use crate::error::MissionError;
-use crate::model::{BurnTarget, ControlSettings};
+use crate::model::{BurnTarget, ControlSettings, OmpsSteering};
 use gnc::attitude::quat::{attitude_error_body, q_eci_to_lvlh};
 use gnc::control::translation::AcpsDeltaV;
 use gnc::control::tvc_gimbal::{
-    EngineSet, GimbalCommands, GimbalTvc, GimbalTvcConfig, TrimEstimate,
+    EngineSet, GimbalCommands, GimbalTvc, GimbalTvcConfig, TrimEstimate, TvcSteering,
 };
+use gnc::guidance::steering::omega_c;
 use gnc::nav::powered::InertialState;
 use gnc::precision::{PrecisionConfig, ZonalGravity};
 use gnc::targeting::lambert::{LambertProblem, lambert};
@@ -73,6 +84,15 @@ pub struct Omps {
     pub tail_off_s: f64,
     /// Recent sensed accelerations (m/s^2), newest last.
     accel: Vec<f64>,
+    /// Cross-product steering stopped (t_go < Delta t_cut-off; digest 3.8 step 8).
+    steering_stopped: bool,
+    /// The deflections commanded for the pass now ending (per engine, rad).
+    last_defl: Vec<(f64, f64)>,
+    /// Mean offset of the sensed thrust direction from the one the commanded deflections
+    /// predict, body axes (cross-product steering).
+    offset_body: Vector3<f64>,
+    /// Passes in `offset_body`.
+    offset_n: f64,
 }
 
 impl Omps {
@@ -346,18 +366,22 @@ impl Burn {
                 });
             let cg = mass.properties(model).com_body_m;
             let (trim, thrust_body) = burn_trim(model, engines, left, &cg);
-            let mut cfg = GimbalTvcConfig::seed();
+            let mut tvc_cfg = GimbalTvcConfig::seed();
             if engines.len() == 1 {
-                cfg.engines = if model.engines[engines[0]].position_body_m.y < 0.0 {
+                tvc_cfg.engines = if model.engines[engines[0]].position_body_m.y < 0.0 {
                     EngineSet::LeftOnly
                 } else {
                     EngineSet::RightOnly
                 };
             }
+            tvc_cfg.steering = match cfg.tvc_steering {
+                OmpsSteering::CrossProduct => TvcSteering::Commanded,
+                OmpsSteering::ExternalDeltaV => TvcSteering::ExternalDeltaV,
+            };
             Omps {
                 engines: engines.to_vec(),
                 left,
-                tvc: GimbalTvc::new(cfg),
+                tvc: GimbalTvc::new(tvc_cfg),
                 trim,
                 thrust_body,
                 tail_off_s: engines
@@ -365,6 +389,10 @@ impl Burn {
                     .map(|&e| model.engines[e].transients.tail_off_s)
                     .fold(0.0, f64::max),
                 accel: Vec::new(),
+                steering_stopped: false,
+                last_defl: Vec::new(),
+                offset_body: Vector3::zeros(),
+                offset_n: 0.0,
             }
         });
         let q_burn = match &omps {
@@ -429,14 +457,23 @@ impl Burn {
         );
         let cmds = o.tvc.engine_trim();
         o.tvc.ignite(&att_err);
-        Ok(o.per_engine(&cmds))
+        let per = o.per_engine(&cmds);
+        o.last_defl = per.iter().map(|&(_, p, y)| (p, y)).collect();
+        Ok(per)
     }
 
     /// One TVC rate-loop pass while burning: returns the gimbal commands per engine and,
     /// when the cut-off falls inside the next pass, its time from now (s).
     ///
+    /// With cross-product steering (`cfg.tvc_steering`), the rate commands of the pass are
+    /// the 9.7.3 omega_c of the thrust direction (the prethrust trimmed thrust axis through
+    /// the navigated attitude, plus the sensed direction's mean offset from the direction
+    /// the commanded deflections predict) against `v_g`, in body axes; zero once `t_go`
+    /// falls below Delta t_cut-off (see the module docs).
+    ///
     /// # Errors
     /// As [`velocity_to_be_gained`] (Lambert mode re-solves `v_g`).
+    #[allow(clippy::too_many_arguments)]
     pub fn rate_pass(
         &mut self,
         nav: &InertialState,
@@ -444,6 +481,8 @@ impl Burn {
         omega_body: &Vector3<f64>,
         dt_s: f64,
         mu: f64,
+        model: &VehicleModel,
+        cfg: &ControlSettings,
     ) -> Result<PassCommands, MissionError> {
         self.dv_sensed_eci += dv_eci;
         self.vg_eci -= dv_eci;
@@ -458,12 +497,6 @@ impl Burn {
             self.vg_eci = velocity_to_be_gained(nav, &self.target, self.aim, mu, &mut self.gamma)?;
         }
         let o = self.omps.as_mut().expect("checked above");
-        // The TVC subtracts its accumulated delta-v at its steering pass: hand it the same
-        // v_g as the guidance holds.
-        o.tvc.state.v_g = self.vg_eci + o.tvc.state.dv_accum + dv_eci;
-        let smb = nav.q_eci_to_body.to_rotation_matrix().into_inner();
-        let c = o.tvc.rate_loop(omega_body, dv_eci, &smb);
-        let cmds = o.per_engine(&c);
         if dt_s > 0.0 {
             o.accel.push(dv_eci.norm() / dt_s);
             if o.accel.len() > 5 {
@@ -494,8 +527,20 @@ impl Burn {
         let mean = if n == 0 { 0.0 } else { sy / nf };
         let x_mean = if n == 0 { 0.0 } else { sx / nf };
         let accel_at = |dt_ahead: f64| mean + slope * (dt_ahead - x_mean);
-        let vg = self.vg_eci.norm();
+        // Cross-product steering: the velocity still to gain along the thrust (9.7.3's t_go
+        // takes v_g . Dv / |Dv|; the part of v_g across the thrust is not gained by burning
+        // longer). External Delta-V steering: |v_g| (the 9.7.4.2 design gives no t_go).
+        let vg = if o.tvc.cfg.steering == TvcSteering::Commanded {
+            let u_thrust = dv_eci
+                .try_normalize(0.0)
+                .or_else(|| self.vg_eci.try_normalize(0.0))
+                .unwrap_or_else(Vector3::x);
+            self.vg_eci.dot(&u_thrust).max(0.0)
+        } else {
+            self.vg_eci.norm()
+        };
         let mut cut = None;
+        let mut t_go_now = None;
         if mean > 0.0 && n >= 3 {
             let mut t_go = vg / mean;
             for _ in 0..2 {
@@ -503,12 +548,55 @@ impl Burn {
                 let tail_dv = 0.5 * a * o.tail_off_s;
                 t_go = ((vg - tail_dv) / a).max(0.0);
             }
+            t_go_now = Some(t_go);
             // Velocity to be gained pointing backwards: the burn is done.
-            let behind = self.vg_eci.dot(&self.vg_ignition_eci) <= 0.0;
+            let behind = self.vg_eci.dot(&self.vg_ignition_eci) <= 0.0
+                || (vg <= 0.0 && o.tvc.cfg.steering == TvcSteering::Commanded);
             if t_go <= period + 1e-9 || behind {
                 cut = Some(if behind { 0.0 } else { t_go });
             }
         }
+        let smb = nav.q_eci_to_body.to_rotation_matrix().into_inner();
+        if o.tvc.cfg.steering == TvcSteering::Commanded {
+            let since_ign = nav.t_s - self.t_ign_s;
+            // The sensed thrust direction's mean offset from the one the deflections of the
+            // ending pass predict (accelerometer bias, trim and geometry errors), body axes:
+            // a running mean after the ignition transient.
+            if since_ign >= cfg.thrust_offset_start_s - 1e-9
+                && let (Some(m), Some(p)) = (
+                    (smb * dv_eci).try_normalize(0.0),
+                    thrust_direction_body(model, &o.engines, &o.last_defl),
+                )
+            {
+                o.offset_n += 1.0;
+                o.offset_body += ((m - p) - o.offset_body) / o.offset_n;
+            }
+            // 9.7.3 3.8 step 8: steering stops once t_go < Delta t_cut-off.
+            if t_go_now.is_some_and(|t| t < cfg.steer_cutoff_s) {
+                o.steering_stopped = true;
+            }
+            // Until Delta t_t2 the rate commands are the IGNITION ones (9.7.4.2).
+            if since_ign >= cfg.steer_start_s - 1e-9 {
+                let rate_body = if o.steering_stopped {
+                    Vector3::zeros()
+                } else {
+                    // The thrust direction: the trimmed thrust axis (prethrust) with the
+                    // sensed offset, through the navigated attitude. Not the pass's sensed
+                    // delta-v: that carries the gimbal's control deflections, whose
+                    // thrust-angle response to a rate command has zeros at +-sqrt(T l/I)
+                    // (~0.25 rad/s, 9.7.4.2 5.2), unstable in this loop.
+                    let d_eci = nav.q_eci_to_body.inverse() * (o.thrust_body + o.offset_body);
+                    smb * omega_c(&d_eci, &self.vg_eci, cfg.k_steer_rad_s)
+                };
+                o.tvc.command_rates(&rate_body);
+            }
+        }
+        // The TVC subtracts its accumulated delta-v at its steering pass: hand it the same
+        // v_g as the guidance holds.
+        o.tvc.state.v_g = self.vg_eci + o.tvc.state.dv_accum + dv_eci;
+        let c = o.tvc.rate_loop(omega_body, dv_eci, &smb);
+        let cmds = o.per_engine(&c);
+        o.last_defl = cmds.iter().map(|&(_, p, y)| (p, y)).collect();
         Ok((cmds, cut))
     }
 

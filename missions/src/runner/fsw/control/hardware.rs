@@ -118,6 +118,18 @@ fn engine_loads(
     (f, m)
 }
 
+/// Body direction of the resultant thrust of `engines` at the deflections (pitch, yaw) per
+/// engine (full thrust; the vehicle file's engine geometry), or `None` when it vanishes.
+pub(crate) fn thrust_direction_body(
+    model: &VehicleModel,
+    engines: &[usize],
+    defl: &[(f64, f64)],
+) -> Option<Vector3<f64>> {
+    engine_loads(model, engines, defl, &Vector3::zeros())
+        .0
+        .try_normalize(0.0)
+}
+
 /// Trim of a burn (9.7.4.2 "trim estimates", delta_PEST, delta_YEST, delta_REST): the common
 /// pitch, common yaw and differential ("roll") pitch deflections that put the resultant
 /// thrust through the estimated centre of mass, found by Newton's method on the moment

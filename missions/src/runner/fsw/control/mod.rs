@@ -579,7 +579,15 @@ impl Control {
                 let (dv, dt) = (self.pass_dv_eci, self.pass_dt_s);
                 self.pass_dv_eci = Vector3::zeros();
                 self.pass_dt_s = 0.0;
-                let (cmds, cut) = b.rate_pass(nav, &dv, &sensed.omega_body, dt, self.onboard.mu)?;
+                let (cmds, cut) = b.rate_pass(
+                    nav,
+                    &dv,
+                    &sensed.omega_body,
+                    dt,
+                    self.onboard.mu,
+                    model,
+                    &self.settings,
+                )?;
                 let o = b.omps.as_ref().expect("burning is OMPS");
                 let period = SimTime::from_secs_f64(o.tvc.cfg.rate_period_s);
                 for (e, p, y) in cmds {
