@@ -143,7 +143,7 @@ impl Default for ControlSettings {
     /// deadband 0.003 m/s = 0.01 ft/s, the seed's 9.7.4.2 burn accuracy; nulling above the
     /// same figure; 10 min timeout \[RECON\]; the 9.7.1.2 offset target to 1000 ft, the seed's
     /// example, in at most 10 iterations \[RECON\]); OMPS burns with 9.7.3 cross-product
-    /// steering, k_steer 0.2 rad/s, Delta t_t2 2 s, Delta t_cut-off 3 s, thrust offset
+    /// steering, k_steer 0.2 rad/s, Delta t_t2 0 s, Delta t_cut-off 3 s, thrust offset
     /// averaged from 10 s \[RECON: the seed gives none of these; chosen from the oms_burn
     /// residuals, see missions/oms_burn.toml]).
     fn default() -> Self {
@@ -157,7 +157,7 @@ impl Default for ControlSettings {
             precision_aim_iterations: 10,
             tvc_steering: OmpsSteering::CrossProduct,
             k_steer_rad_s: 0.2,
-            steer_start_s: 2.0,
+            steer_start_s: 0.0,
             steer_cutoff_s: 3.0,
             thrust_offset_start_s: 10.0,
         }

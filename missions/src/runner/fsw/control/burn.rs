@@ -575,7 +575,7 @@ impl Burn {
             if t_go_now.is_some_and(|t| t < cfg.steer_cutoff_s) {
                 o.steering_stopped = true;
             }
-            // Until Delta t_t2 the rate commands are the IGNITION ones (9.7.4.2).
+            // Until Delta t_t2 the rate commands are the 9.7.4.2 IGNITION ones.
             if since_ign >= cfg.steer_start_s - 1e-9 {
                 let rate_body = if o.steering_stopped {
                     Vector3::zeros()
