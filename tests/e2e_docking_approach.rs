@@ -6,12 +6,12 @@
 //!
 //! Checked: Phase 1 reaches the 150 ft station within its 300 s (part3 7.7), Phase 2 runs,
 //! the hand-over happens, the contact segment arms and first contact is within the seed's
-//! closing band (0.05-0.1 ft/s) and lateral limit (1 ft) and roll limit (2 deg) (7.9), with
-//! docking navigation accurate at the hand-over and agreeing with the truth on the closing
-//! speed. NOT yet achieved (printed, not asserted; see missions/README.md): the pitch/yaw
-//! misalignment at first contact is far above 2 deg (the orbiter keeps the pitch rate the
-//! final braking gave it through the coast) and the attempt bounces off instead of docking.
-//! Run with `--nocapture` for the figures.
+//! contact conditions (7.9): closing 0.05-0.1 ft/s, lateral at the probe <= 1 ft,
+//! misalignment <= 2 deg about the drogue's up and side axes, roll <= 2 deg; docking
+//! navigation is accurate at the hand-over and agrees with the truth on the closing speed;
+//! the probe-and-drogue mechanism captures and the attempt ends in a hard dock. Through the
+//! ~60 s coast the primary jets hold the body rate at the target's (the verniers have no
+//! roll set). Run with `--nocapture` for the figures.
 
 use missions::load::load_mission;
 use missions::runner::run_mission_headless;
@@ -30,7 +30,7 @@ fn fly(file: &str) -> (Summary, f64) {
 }
 
 #[test]
-fn e2e_docking_approach_reaches_contact_within_the_seed_closing_and_lateral_limits() {
+fn e2e_docking_approach_docks_within_the_seed_contact_limits() {
     let (s, wall) = fly("missions/docking_approach.toml");
     let r = s.rendezvous.clone().expect("the rendezvous sequence ran");
     let d = r.docking.clone().expect("the docking phase ran");
@@ -82,6 +82,20 @@ fn e2e_docking_approach_reaches_contact_within_the_seed_closing_and_lateral_limi
     );
     assert!(c.lateral_miss_m.unwrap() <= FT, "{c:?}");
     assert!(c.roll_deg.unwrap().abs() <= 2.0, "{c:?}");
+    // Misalignment about the drogue's up and side axes (the third is the roll).
+    assert!(
+        mis[0].abs() <= 2.0 && mis[1].abs() <= 2.0 && mis[2].abs() <= 2.0,
+        "misalignment {mis:?} deg"
+    );
+    // The mechanism captured and latched: a hard dock ends the run.
+    assert_eq!(c.outcome, "docked", "{c:?}");
+    assert!(c.stack_mass_kg.is_some(), "{c:?}");
+    let ended = c.ended_at_s.expect("the attempt ended");
+    assert!(
+        (s.sim_time_s - ended).abs() < 1.0,
+        "run ended at {} s, dock at {ended} s",
+        s.sim_time_s
+    );
     assert!(
         (est - closing).abs() < 0.05 * FT,
         "estimate {est} m/s, true {closing} m/s"
