@@ -262,7 +262,7 @@ fn regress_mc_unused_dispersion_is_rejected() {
     for (p, why) in [
         (
             "vehicles.orbiter.docking.load_limit",
-            "does not simulate yet",
+            "arms only between an orbiter and a target",
         ),
         (
             "vehicles.orbiter.docking.position",

@@ -710,9 +710,11 @@ impl Target {
                      a target that both have a docking port"
                         .to_string(),
                 ),
+                _ if port_figures(mission) => None,
                 _ => Some(
-                    "the docking mechanism's radius, length and load limit are read by docking \
-                     contact, which this build does not simulate yet"
+                    "the docking mechanism's radius, length and load limit are read by the \
+                     docking contact segment, which arms only between an orbiter and a target \
+                     that both have a docking port"
                         .to_string(),
                 ),
             },
