@@ -268,6 +268,36 @@ distribution = "multivariate_normal"
 sigma = ["0.5 deg", "0.5 deg"]
 "#;
 
+/// Docking-mechanism geometry, on the probe arriving at 3 ft/s (structural limit): the
+/// contact figures of the attempt change with each.
+const DOCKING_GEOMETRY: &str = r#"
+[monte_carlo]
+runs = 2
+
+[[monte_carlo.dispersion]]
+path = "vehicles.orbiter.docking.length"
+distribution = "normal"
+sigma = "2 cm"
+
+[[monte_carlo.dispersion]]
+path = "vehicles.orbiter.docking.radius"
+distribution = "normal"
+sigma = "5 mm"
+"#;
+
+/// The load limit, on the gentle docking (peak interface load about 2.6 kN against the
+/// ports' 20 kN): drawn between 2.0 and 2.4 kN, it trips the structural limit.
+const DOCKING_LOAD: &str = r#"
+[monte_carlo]
+runs = 2
+
+[[monte_carlo.dispersion]]
+path = "vehicles.skylab.docking.load_limit"
+distribution = "uniform"
+low = "-90 %"
+high = "-88 %"
+"#;
+
 fn load(text: &str) -> Mission {
     load_mission_str(text, &root().join("missions/mc_test.toml")).unwrap_or_else(|e| panic!("{e}"))
 }
@@ -332,7 +362,16 @@ fn val_mc_every_dispersion_changes_the_run() {
         "shipped open_loop_burn",
         &shipped("open_loop_burn.toml", "15 min"),
     );
-    assert!(n >= 59, "{n} dispersions checked");
+    // Docking contact: the probe's length and head radius, the drogue's load limit.
+    n += each_changes_the_run(
+        "docking contact, fast",
+        &(without_mc(&shipped("docking_contact_fast.toml", "200 s")) + DOCKING_GEOMETRY),
+    );
+    n += each_changes_the_run(
+        "docking contact, gentle",
+        &(without_mc(&shipped("docking_contact.toml", "200 s")) + DOCKING_LOAD),
+    );
+    assert!(n >= 62, "{n} dispersions checked");
 }
 
 #[test]

@@ -43,7 +43,10 @@ pub struct Column {
 /// The first five columns (identity, outcome, failure).
 pub const LEAD: [&str; 5] = ["run", "seed", "outcome", "failure", "error"];
 
-/// Contact-condition columns, empty until docking contact is simulated.
+/// Contact-condition columns from the run's docking contact attempt (`summary.contact`; empty
+/// when no attempt armed): first-contact time, closing speed, lateral miss and rate at the
+/// probe, the larger tilt misalignment, the relative rate's magnitude, roll, the peak
+/// interface load, and 1 when the attempt docked (else 0).
 pub const CONTACT: [(&str, &str); 9] = [
     ("contact.time_s", "s"),
     ("contact.closing_speed_m_s", "m/s"),
@@ -263,7 +266,25 @@ impl Layout {
                 opt(p.map(|p| p.misalignment_deg)),
             ]);
         }
-        out.extend(std::iter::repeat_n(Cell::Empty, CONTACT.len() + NAV.len()));
+        // The docking contact attempt (`summary.contact`): empty when none armed.
+        let c = s.contact.as_ref();
+        let norm3 = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        out.extend([
+            opt(c.and_then(|c| c.first_contact_s)),
+            opt(c.and_then(|c| c.closing_speed_m_s)),
+            opt(c.and_then(|c| c.lateral_miss_m)),
+            opt(c.and_then(|c| c.lateral_rate_m_s)),
+            // The larger of the two tilt angles (about the drogue's up and side axes; the
+            // seed's limit is per axis).
+            opt(c
+                .and_then(|c| c.misalignment_deg)
+                .map(|m| m[0].abs().max(m[1].abs()))),
+            opt(c.and_then(|c| c.relative_rate_deg_s).map(norm3)),
+            opt(c.and_then(|c| c.roll_deg)),
+            opt(c.map(|c| c.peak_load_n)),
+            opt(c.map(|c| f64::from(u8::from(c.outcome == "docked")))),
+        ]);
+        out.extend(std::iter::repeat_n(Cell::Empty, NAV.len()));
         // Read through JSON so that the runner's navigation summary may grow freely.
         let nav = s.nav.as_ref().and_then(|n| serde_json::to_value(n).ok());
         for (_, _, pointer) in NAV_FINAL {
