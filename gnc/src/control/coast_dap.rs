@@ -366,13 +366,7 @@ impl CoastDap {
     fn laws(cfg: &CoastDapConfig, sel: &JetSelector) -> [AxisLaw; 3] {
         [0usize, 1, 2].map(|k| {
             let g = cfg.jet_group;
-            let set_min_on = |u: i8| {
-                sel.rotation_set(g, k, u)
-                    .jets
-                    .iter()
-                    .map(|&j| sel.min_on_time(j))
-                    .fold(0.0, f64::max)
-            };
+            let set_min_on = |u: i8| sel.set_min_on_time(sel.rotation_set(g, k, u));
             AxisLaw {
                 deadband_rad: cfg.attitude_deadband_rad[k],
                 rate_limit_rad_s: cfg.rate_deadband_rad_s[k],
@@ -518,11 +512,7 @@ impl CoastDap {
             let t = f.on_time_s * scale;
             let min_on = self
                 .selector
-                .translation_set(g, k, f.u)
-                .jets
-                .iter()
-                .map(|&j| self.selector.min_on_time(j))
-                .fold(0.0, f64::max);
+                .set_min_on_time(self.selector.translation_set(g, k, f.u));
             *f = if t >= min_on {
                 AxisFiring {
                     u: f.u,

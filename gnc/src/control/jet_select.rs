@@ -461,6 +461,32 @@ impl JetSelector {
         self.min_on.get(jet).copied().unwrap_or(0.0)
     }
 
+    /// Longest minimum on-time of a set's jets, s (0 for an empty set).
+    #[must_use]
+    pub fn set_min_on_time(&self, set: &JetSet) -> f64 {
+        set.jets
+            .iter()
+            .map(|&j| self.min_on_time(j))
+            .fold(0.0, f64::max)
+    }
+
+    /// Longest minimum on-time of `group`'s translation sets (and, with `rotation`, its
+    /// rotation sets too), over every axis and sense, s.
+    #[must_use]
+    pub fn group_min_on_time(&self, group: JetGroup, rotation: bool) -> f64 {
+        (0..3)
+            .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
+            .map(|(k, u)| {
+                let t = self.set_min_on_time(self.translation_set(group, k, u));
+                if rotation {
+                    t.max(self.set_min_on_time(self.rotation_set(group, k, u)))
+                } else {
+                    t
+                }
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// On-axis angular acceleration magnitude (rad/s^2) of the rotation set for `axis`,
     /// sense `u`; 0 if the set is empty.
     #[must_use]

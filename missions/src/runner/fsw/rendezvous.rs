@@ -740,7 +740,6 @@ impl Sequencer {
         Ok(())
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn proximity(
         &mut self,
         t: SimTime,

@@ -224,7 +224,7 @@ impl Control {
     }
 
     /// Hold an attitude relative to LVLH (the sequencer's radar pointing); only between
-    /// burns (the caller checks [`Control::busy`]).
+    /// burns (the caller checks [`Control::burn_in_progress`]).
     ///
     /// # Errors
     /// Jet selection of the DAP.
@@ -256,17 +256,7 @@ impl Control {
             .map_err(control_err(t_s, "jet selection"))?;
         let trans = std::array::from_fn(|k| [-1i8, 1].map(|u| sel.translation_accel(group, k, u)));
         let rot = std::array::from_fn(|k| [-1i8, 1].map(|u| sel.control_accel(group, k, u)));
-        let min_on = (0..3)
-            .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
-            .flat_map(|(k, u)| {
-                let t = sel.translation_set(group, k, u).jets.iter();
-                t.chain(sel.rotation_set(group, k, u).jets.iter())
-                    .copied()
-                    .collect::<Vec<_>>()
-            })
-            .map(|j| sel.min_on_time(j))
-            .fold(0.0, f64::max);
-        Ok((trans, rot, min_on))
+        Ok((trans, rot, sel.group_min_on_time(group, true)))
     }
 
     /// The flight software's centre-of-mass estimate, body axes, m.
@@ -599,9 +589,6 @@ impl Control {
         })
     }
 
-    /// Mean translation acceleration of a jet group's six translation sets, m/s^2 (the
-    /// finite-burn estimate of an ACPS Lambert burn, whose direction is not known before it
-    /// is targeted).
     /// The six translation accelerations of jet group `g` (body +-x, +-y, +-z) the flight
     /// software expects from its jet table and mass estimate, those that exist, m/s^2.
     fn translation_accels(
@@ -620,6 +607,9 @@ impl Control {
             .collect())
     }
 
+    /// Mean translation acceleration of a jet group's six translation sets, m/s^2 (the
+    /// finite-burn estimate of an ACPS Lambert burn, whose direction is not known before it
+    /// is targeted).
     fn acps_accel(&self, model: &VehicleModel, g: JetGroup, t_s: f64) -> Result<f64, MissionError> {
         let a = self.translation_accels(model, g, t_s)?;
         Ok(if a.is_empty() {
@@ -840,16 +830,11 @@ impl Control {
             return [AxisFiring::OFF; 3];
         };
         let remaining = a.remaining_body(&nav.q_eci_to_body);
-        let min_on = (0..3)
-            .flat_map(|k| [-1i8, 1].map(|u| (k, u)))
-            .flat_map(|(k, u)| dap.selector().translation_set(g, k, u).jets.clone())
-            .map(|j| dap.selector().min_on_time(j))
-            .fold(0.0, f64::max);
         translation_command_for(
             dap.selector(),
             g,
             &remaining,
-            min_on,
+            dap.selector().group_min_on_time(g, false),
             cycle_s,
             &TranslationConfig {
                 deadband_m_s: self.settings.translation_deadband_m_s,
