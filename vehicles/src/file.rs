@@ -109,6 +109,9 @@ pub struct VehicleFile {
     pub sensors: crate::sensors::file::SensorsSection,
     /// The four docking light sources of 9.10.1 (on a target); omitted: none.
     pub docking_lights: Option<crate::sensors::file::DockingLightsSection>,
+    /// How the vehicle looks to another vehicle's rendezvous radar (on a target); omitted:
+    /// the radar's reference target.
+    pub radar_signature: Option<RadarSignatureSection>,
 }
 
 /// `[vehicle]`.
@@ -427,6 +430,14 @@ pub struct DragSection {
     pub cd: Located<f64>,
     /// Reference area.
     pub area: Located<Quantity<Area>>,
+}
+
+/// `[radar_signature]`: the vehicle as a skin-tracked radar target (9.8.2).
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RadarSignatureSection {
+    /// Mean radar cross-section at the radar's frequency.
+    pub cross_section: Located<Quantity<Area>>,
 }
 
 /// The JSON Schema of vehicle files, pretty-printed.

@@ -83,6 +83,15 @@ pub fn resolve(src: &SourceFile<'_>, file: &VehicleFile) -> Result<VehicleModel,
         Some(l) => Some(sensors::docking_lights(src, &frame, l)?),
         None => None,
     };
+    let radar_cross_section_m2 = match &file.radar_signature {
+        Some(r) => Some(check::positive(
+            src,
+            &r.cross_section,
+            "radar_signature.cross_section",
+            "radar cross-section",
+        )?),
+        None => None,
+    };
     Ok(VehicleModel {
         name,
         description: file.vehicle.description.clone(),
@@ -94,6 +103,7 @@ pub fn resolve(src: &SourceFile<'_>, file: &VehicleFile) -> Result<VehicleModel,
         drag,
         sensors,
         docking_lights,
+        radar_cross_section_m2,
     })
 }
 

@@ -36,6 +36,10 @@ pub struct VehicleModel {
     pub sensors: Sensors,
     /// The four docking light sources of 9.10.1 on a target (`[docking_lights]`).
     pub docking_lights: Option<DockingLights>,
+    /// Mean radar cross-section as a skin-tracked target (`[radar_signature]`), m^2; `None`:
+    /// the tracking radar's reference target (see
+    /// `crate::sensors::radar::RadarSpec::against_target`).
+    pub radar_cross_section_m2: Option<f64>,
 }
 
 /// The dry vehicle as one rigid body.

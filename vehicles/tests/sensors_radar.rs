@@ -24,6 +24,7 @@ fn spec() -> RadarSpec {
         mount: SensorMount::default(),
         gimbal_limit_rad: 90.0 * DEG,
         max_range_m: 22_224.0,
+        reference_cross_section_m2: None,
         min_range_m: 30.48,
         range_noise_m: 0.0,
         range_noise_fraction: 0.0,
@@ -138,6 +139,27 @@ fn regress_radar_limits() {
         ),
     );
     assert_eq!(out.status, SensorStatus::OutOfRange);
+}
+
+/// The radar range equation: a target of 16 times the reference cross-section is tracked to
+/// twice the range (sigma^(1/4)); without a reference or a target cross-section the range
+/// is the file's.
+#[test]
+fn regress_radar_range_scales_with_target_cross_section() {
+    let mut s = spec();
+    s.reference_cross_section_m2 = Some(1.0);
+    let big = s.against_target(Some(16.0));
+    assert!((big.max_range_m - 2.0 * s.max_range_m).abs() < 1e-6);
+    let small = s.against_target(Some(1.0 / 16.0));
+    assert!((small.max_range_m - 0.5 * s.max_range_m).abs() < 1e-6);
+    assert_eq!(s.against_target(None), s);
+    assert_eq!(spec().against_target(Some(16.0)), spec());
+    // At 30 km: beyond the reference target's 22.2 km, inside the big target's 44.4 km.
+    let chaser = state(R0, Vector3::zeros());
+    let target = state(R0 + Vector3::new(0.0, 0.0, 30_000.0), Vector3::zeros());
+    let seen = |spec: &RadarSpec| radar(spec, 1).sample(0.0, &chaser, &Vector3::zeros(), &target);
+    assert_eq!(seen(&s).status, SensorStatus::OutOfRange);
+    assert_eq!(seen(&big).status, SensorStatus::Valid);
 }
 
 #[test]

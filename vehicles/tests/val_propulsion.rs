@@ -64,6 +64,7 @@ fn test_vehicle(start_s: f64, tail_off_s: f64) -> VehicleModel {
         },
         sensors: Default::default(),
         docking_lights: None,
+        radar_cross_section_m2: None,
     }
 }
 

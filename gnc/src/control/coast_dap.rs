@@ -379,6 +379,25 @@ impl CoastDap {
         })
     }
 
+    /// Replace the per-axis rate deadband (the phase plane's rate limit, rad/s) and rebuild
+    /// the axis laws; the rest of the configuration is kept. The docking coast of 9.10.2
+    /// (part3 section 7.8: the last feet are coasted) holds the target's rate more tightly
+    /// than the rendezvous holds do.
+    ///
+    /// # Errors
+    /// [`GncError::InvalidConfig`] if the new configuration fails [`CoastDapConfig::validate`]
+    /// (the DAP is then unchanged).
+    pub fn set_rate_deadband(&mut self, rate_deadband_rad_s: Vector3<f64>) -> Result<(), GncError> {
+        let cfg = CoastDapConfig {
+            rate_deadband_rad_s,
+            ..self.cfg
+        };
+        cfg.validate()?;
+        self.laws = Self::laws(&cfg, &self.selector);
+        self.cfg = cfg;
+        Ok(())
+    }
+
     /// Replace the jet selector (after a mass-property update).
     pub fn set_selector(&mut self, selector: JetSelector) {
         self.laws = Self::laws(&self.cfg, &selector);

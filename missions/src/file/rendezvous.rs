@@ -6,7 +6,7 @@ use super::flight_plan::JetGroupName;
 use schemars::JsonSchema;
 use serde::Deserialize;
 use vehicles::located::Located;
-use vehicles::units::{Angle, Length, Quantity, Speed, Time};
+use vehicles::units::{Angle, AngularRate, Length, Quantity, Speed, Time};
 
 /// 9.8.1.2 braking scheme s_LAM.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
@@ -139,4 +139,6 @@ pub struct DockingSpec {
     pub authority_fraction: Option<Located<f64>>,
     /// Jet group of the rate hold during the coast (default vernier).
     pub coast_jets: Option<Located<JetGroupName>>,
+    /// Rate deadband of that hold, every axis (default: the group's `[control]` one).
+    pub coast_rate_deadband: Option<Located<Quantity<AngularRate>>>,
 }

@@ -213,6 +213,16 @@ pub(crate) fn docking(
             Some(JetGroupName::Primary) => JetGroup::Primary,
             _ => JetGroup::Vernier,
         },
+        coast_rate_deadband_rad_s: match &d.coast_rate_deadband {
+            Some(_) => Some(quantity(
+                src,
+                &d.coast_rate_deadband,
+                &key("coast_rate_deadband"),
+                0.0,
+                false,
+            )?),
+            None => None,
+        },
     };
     let order = |ok: bool, k: &str, span: Option<&std::ops::Range<usize>>, what: String, help| {
         if ok {

@@ -137,6 +137,8 @@ pub struct DockingSettings {
     pub authority_fraction: f64,
     /// Jet group of the coast DAP's rate hold over the last `coast_distance`.
     pub coast_jets: JetGroup,
+    /// Rate deadband of that hold on every axis, rad/s; `None`: the group's `[control]` one.
+    pub coast_rate_deadband_rad_s: Option<f64>,
 }
 
 impl DockingSettings {

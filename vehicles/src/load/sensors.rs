@@ -297,6 +297,15 @@ fn radar(src: &SourceFile<'_>, frame: &FileFrame, r: &RadarSection) -> Res<Radar
             90.0,
         )?,
         max_range_m,
+        reference_cross_section_m2: match &r.reference_cross_section {
+            Some(a) => Some(check::positive(
+                src,
+                a,
+                &k("reference_cross_section"),
+                "reference radar cross-section",
+            )?),
+            None => None,
+        },
         min_range_m,
         range_noise_m: check::non_negative(
             src,

@@ -13,7 +13,7 @@
 
 use crate::located::Located;
 use crate::units::{
-    Acceleration, Angle, AngularRandomWalk, AngularRate, Length, Quantity, Speed, Vec3,
+    Acceleration, Angle, AngularRandomWalk, AngularRate, Area, Length, Quantity, Speed, Vec3,
     VelocityRandomWalk,
 };
 use schemars::JsonSchema;
@@ -130,8 +130,13 @@ pub struct RadarSection {
     pub orientation: Vec3<Angle>,
     /// Gimbal limit of beta and theta (the seed: 90 deg).
     pub gimbal_limit: Located<Quantity<Angle>>,
-    /// Longest range at which the target is tracked.
+    /// Longest range at which the target is tracked (against a target of
+    /// `reference_cross_section`, if given).
     pub max_range: Located<Quantity<Length>>,
+    /// Radar cross-section of the target `max_range` is quoted for; the range against
+    /// another target scales with the fourth root of its `[radar_signature]` cross-section.
+    /// Omitted: the range does not depend on the target.
+    pub reference_cross_section: Option<Located<Quantity<Area>>>,
     /// Shortest range at which the target is tracked.
     pub min_range: Located<Quantity<Length>>,
     /// Range noise, 1 sigma, constant part.

@@ -32,8 +32,11 @@ pub struct RadarSpec {
     pub mount: SensorMount,
     /// Gimbal limit of |beta| and |theta|, rad.
     pub gimbal_limit_rad: f64,
-    /// Longest tracked range, m.
+    /// Longest tracked range, m, against a target of `reference_cross_section_m2`.
     pub max_range_m: f64,
+    /// Radar cross-section of the target at which `max_range_m` holds, m^2; `None`: the
+    /// range does not depend on the target.
+    pub reference_cross_section_m2: Option<f64>,
     /// Shortest tracked range, m.
     pub min_range_m: f64,
     /// Range noise, constant part, m.
@@ -50,6 +53,31 @@ pub struct RadarSpec {
     pub angle_noise_rad: f64,
     /// Bias of each gimbal angle, drawn once per run, rad.
     pub angle_bias_sigma_rad: f64,
+}
+
+impl RadarSpec {
+    /// The radar skin-tracking a target of mean cross-section `target_cross_section_m2`: the
+    /// radar range equation (received power proportional to sigma / R^4 for a fixed
+    /// detection threshold) scales the maximum range as
+    ///
+    /// ```text
+    /// R_max = max_range * (sigma_target / sigma_reference)^(1/4)
+    /// ```
+    ///
+    /// [RECON: the seed leaves the radar "not specified", 9.8.2; the scaling is the one
+    /// Griffin et al., "Shuttle rendezvous radar performance: evaluation and simulation",
+    /// IEEE AES Magazine 4(3), 1989, use to predict the orbiter radar's range per target].
+    /// Unchanged without a reference cross-section or without a target cross-section (the
+    /// target is then the radar's reference target).
+    pub fn against_target(&self, target_cross_section_m2: Option<f64>) -> RadarSpec {
+        match (self.reference_cross_section_m2, target_cross_section_m2) {
+            (Some(reference), Some(target)) if reference > 0.0 && target > 0.0 => RadarSpec {
+                max_range_m: self.max_range_m * (target / reference).powf(0.25),
+                ..*self
+            },
+            _ => *self,
+        }
+    }
 }
 
 /// True radar geometry (no errors): range m, range rate m/s, beta rad, theta rad.

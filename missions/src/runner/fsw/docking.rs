@@ -140,7 +140,13 @@ impl DockingRun {
         self.report.coast_after_s = Some(since);
         self.report.coast_probe_distance_m = Some(self.last_probe_distance_m);
         self.report.outcome = "coast_to_contact".into();
-        ctl.hold_rate(model, t, self.s.coast_jets, w_target_body)?;
+        ctl.hold_rate(
+            model,
+            t,
+            self.s.coast_jets,
+            w_target_body,
+            self.s.coast_rate_deadband_rad_s,
+        )?;
         let closing = self.report.closing_speed_estimate_m_s.unwrap_or(f64::NAN);
         let in_band = (self.s.closing_low_mps..=self.s.closing_high_mps).contains(&closing);
         let lat = self

@@ -180,7 +180,12 @@ impl Fsw {
         let target = vehicles.iter().position(|v| v.role == Role::Target);
         let nav = mission.navigation;
         let name = vehicles[orbiter].name.clone();
-        let sensors = Sensors::new(&vehicles[orbiter], &name, mission.seed);
+        let sensors = Sensors::new(
+            &vehicles[orbiter],
+            target.map(|t| &vehicles[t]),
+            &name,
+            mission.seed,
+        );
         let radar_boresight_body = sensors
             .radar_mount(&Vector3::zeros())
             .map(|m| m.q_body_to_sensor.inverse() * Vector3::z());

@@ -50,18 +50,27 @@ pub(crate) struct Sensors {
 }
 
 impl Sensors {
-    /// The sensors of `vehicle` (mission name `name`) for a run with master seed `seed`.
-    pub fn new(vehicle: &VehicleSim, name: &str, seed: u64) -> Sensors {
+    /// The sensors of `vehicle` (mission name `name`) for a run with master seed `seed`;
+    /// the radar's range is that against `target` (its `[radar_signature]`, 9.8.2).
+    pub fn new(
+        vehicle: &VehicleSim,
+        target: Option<&VehicleSim>,
+        name: &str,
+        seed: u64,
+    ) -> Sensors {
         let s = &vehicle.model.sensors;
+        let target_cross_section_m2 = target.and_then(|t| t.model.radar_cross_section_m2);
         Sensors {
             imu: s
                 .imu
                 .as_ref()
                 .map(|spec| Imu::new(spec, stream(seed, &stream_name(name, "imu")))),
-            radar: s
-                .radar
-                .as_ref()
-                .map(|spec| Radar::new(spec, stream(seed, &stream_name(name, "radar")))),
+            radar: s.radar.as_ref().map(|spec| {
+                Radar::new(
+                    &spec.against_target(target_cross_section_m2),
+                    stream(seed, &stream_name(name, "radar")),
+                )
+            }),
             docking: s.docking_sensor.as_ref().map(|spec| {
                 DockingSensor::new(spec, stream(seed, &stream_name(name, "docking_sensor")))
             }),

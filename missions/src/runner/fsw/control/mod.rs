@@ -301,7 +301,9 @@ impl Control {
     }
 
     /// Hold the body rate `omega_body` (rad/s) with the coast DAP and `group`'s jets
-    /// (`DapMode::InertialRateHold`: attitude ignored).
+    /// (`DapMode::InertialRateHold`: attitude ignored); `rate_deadband_rad_s`, if given,
+    /// replaces the group's rate deadband on every axis for this hold (the next mode is back
+    /// on the configured one).
     ///
     /// # Errors
     /// Jet selection.
@@ -311,8 +313,15 @@ impl Control {
         t: SimTime,
         group: JetGroup,
         omega_body: Vector3<f64>,
+        rate_deadband_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
-        self.set_mode(model, t, group, DapMode::InertialRateHold { omega_body })
+        self.set_mode(model, t, group, DapMode::InertialRateHold { omega_body })?;
+        if let Some(db) = rate_deadband_rad_s {
+            self.dap(model, t.secs())?
+                .set_rate_deadband(Vector3::repeat(db))
+                .map_err(control_err(t.secs(), "coast DAP rate deadband"))?;
+        }
+        Ok(())
     }
 
     /// The direct firings of this cycle ([`Self::fire_direct`]), once.
@@ -387,7 +396,14 @@ impl Control {
         self.group = group;
         self.hold_converged = false;
         let drift = matches!(mode, DapMode::FreeDrift);
-        self.dap(model, t.secs())?.set_mode(mode);
+        let configured = self.settings.dap(group).rate_deadband_rad_s;
+        let dap = self.dap(model, t.secs())?;
+        // A mode starts on the group's configured deadbands (a rate hold may tighten them).
+        if dap.config().rate_deadband_rad_s != configured {
+            dap.set_rate_deadband(configured)
+                .map_err(control_err(t.secs(), "coast DAP rate deadband"))?;
+        }
+        dap.set_mode(mode);
         if !self.dap_active {
             self.next_dap = t;
         }
