@@ -76,6 +76,13 @@ fn e2e_skylab_rendezvous_reaches_station_keeping() {
     // maneuvers): most frames from MC2 on are valid.
     let radar = &s["nav"]["radar"];
     assert!(radar["frames_valid"].as_u64().unwrap() > 100, "{radar}");
+    // TPI is re-solved on the relative filter (radar from 45 nmi against Skylab's cross-
+    // section): the relative position it knows there is good to a few hundred metres
+    // (about 5 km at NSR on the uplinked target state alone); braking starts on metres.
+    let nav_err = |k: usize| phases[k]["nav_pos_error_start_m"].as_f64().unwrap();
+    assert_eq!(phases[5]["name"], "TPI");
+    assert!(nav_err(5) < 500.0, "{}", phases[5]);
+    assert!(nav_err(8) < 50.0, "{braking}");
 }
 
 #[test]

@@ -298,6 +298,20 @@ low = "-90 %"
 high = "-88 %"
 "#;
 
+/// Whether a runs.csv record is of a run that flew to its end: a success, or a docking that
+/// ended without a hard dock (`docking_contact_fast.toml` exceeds the load limit by design).
+fn flew(fields: &[&str]) -> bool {
+    const DOCKING: [&str; 6] = [
+        "missed_capture",
+        "bounced_off",
+        "structural_limit",
+        "contact_timeout",
+        "no_contact",
+        "not_docked",
+    ];
+    fields[2] == "success" || DOCKING.contains(&fields[3])
+}
+
 fn load(text: &str) -> Mission {
     load_mission_str(text, &root().join("missions/mc_test.toml")).unwrap_or_else(|e| panic!("{e}"))
 }
@@ -316,7 +330,7 @@ fn each_changes_the_run(name: &str, text: &str) -> usize {
     nominal.monte_carlo.as_mut().unwrap().dispersions.clear();
     let base = record(&nominal, SEED, 0);
     let base_fields: Vec<&str> = base.split(',').collect();
-    assert_eq!(base_fields[2], "success", "{name}: {base}");
+    assert!(flew(&base_fields), "{name}: {base}");
     let header = missions::mc::figures::Layout::new(&nominal, &[]).names();
     let n = base_fields.len();
     let mut dead = Vec::new();
@@ -325,7 +339,7 @@ fn each_changes_the_run(name: &str, text: &str) -> usize {
         one.monte_carlo.as_mut().unwrap().dispersions = vec![d.clone()];
         let rec = record(&one, SEED, 0);
         let f: Vec<&str> = rec.split(',').collect();
-        assert_eq!(f[2], "success", "{name} {}: {rec}", d.path);
+        assert!(flew(&f), "{name} {}: {rec}", d.path);
         let changed: Vec<&str> = (5..n)
             .filter(|&i| f[i] != base_fields[i])
             .map(|i| header[i].as_str())
@@ -424,5 +438,23 @@ fn val_mc_draws_follow_the_declared_distributions() {
     assert!(
         (sd / sigma - 1.0).abs() < 4.0 / (2.0 * n as f64).sqrt(),
         "{sd}"
+    );
+}
+
+/// A docking mission succeeds only with a hard dock: the gentle contact docks (success), the
+/// 3 ft/s one exceeds the drogue's load limit (failure, reason `structural_limit`).
+#[test]
+fn regress_mc_docking_outcome_decides_success() {
+    let fields = |file: &str| {
+        let rec = record(&load(&without_mc(&shipped(file, "200 s"))), SEED, 0);
+        rec.split(',').map(str::to_string).collect::<Vec<_>>()
+    };
+    let gentle = fields("docking_contact.toml");
+    assert_eq!((gentle[2].as_str(), gentle[3].as_str()), ("success", ""));
+    let fast = fields("docking_contact_fast.toml");
+    assert_eq!(
+        (fast[2].as_str(), fast[3].as_str()),
+        ("failure", "structural_limit"),
+        "{fast:?}"
     );
 }

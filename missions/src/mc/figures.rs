@@ -2,7 +2,8 @@
 //!
 //! Columns, in order (`<v>` each vehicle of the mission, in mission order):
 //!
-//! * `run`, `seed`, `outcome` (`success` | `failure`), `failure` (reason: `nonfinite`,
+//! * `run`, `seed`, `outcome` (`success` | `failure`; a docking mission succeeds only with
+//!   a hard dock, `crate::mc::run`), `failure` (reason: a docking outcome, `nonfinite`,
 //!   `integrator`, `run_error`, `initial_state`, `invalid_dispersion`, `panic`, `output`),
 //!   `error` (the message);
 //! * `sim_time_s`, `total_propellant_kg`, `total_dv_m_s`;
@@ -14,19 +15,20 @@
 //!   target's LVLH frame at the last sample) and `rel.min_range_m`, `rel.t_min_range_s`;
 //! * with docking ports on both: `port.final_{axial_m,lateral_m,closing_speed_m_s,
 //!   lateral_rate_m_s,misalignment_deg}`;
-//! * always, empty until docking contact and navigation fly ([`CONTACT`], [`NAV`]):
-//!   contact conditions, capture, navigation errors at TPI and at contact;
+//! * always, empty where the run has no docking contact or no such phase ([`CONTACT`],
+//!   [`NAV`]): contact conditions, capture, navigation errors at TPI and at contact;
 //! * the final navigation errors of the orbiter's flight software and its accepted radar
 //!   marks ([`NAV_FINAL`], empty without flight software);
+//! * with a `[rendezvous]` sequence: `phase.<name>.duration_s` for each of its phases, in
+//!   flight order (empty for a phase the run did not reach);
 //! * `d.<path>...`: the drawn value of every dispersion (`crate::mc::apply::columns`).
-//!
-//! Phase durations (`phase.<name>_s`) join when missions have phases (the Skylab mission).
 
 use super::apply;
 use super::csv::Cell;
 use super::observe::Observer;
 use super::spec::Dispersion;
 use super::target::port_figures;
+use crate::model::rendezvous::PHASES;
 use crate::model::{Mission, Role};
 use crate::summary::Summary;
 use serde::{Deserialize, Serialize};
@@ -59,12 +61,15 @@ pub const CONTACT: [(&str, &str); 9] = [
     ("contact.captured", ""),
 ];
 
-/// Navigation-error columns at TPI and at contact, empty until missions have those events.
-pub const NAV: [(&str, &str); 4] = [
+/// Navigation-error columns at TPI and at contact: the error of the flight software's
+/// relative position and velocity (target LVLH) at the start of the TPI phase, where TPI is
+/// re-solved (`phases[TPI].nav_*_error_start_*`), and the docking navigation's hatch
+/// position error at its last solution before the hand-over to contact
+/// (`rendezvous.docking.nav_error_last_m`); empty where the run has no such phase.
+pub const NAV: [(&str, &str); 3] = [
     ("nav.tpi_pos_err_m", "m"),
     ("nav.tpi_vel_err_m_s", "m/s"),
     ("nav.contact_pos_err_m", "m"),
-    ("nav.contact_vel_err_m_s", "m/s"),
 ];
 
 /// Final navigation errors of the orbiter's flight software against truth (from the run
@@ -128,6 +133,8 @@ pub struct Layout {
     pub columns: Vec<Column>,
     has_target: bool,
     has_ports: bool,
+    /// The rendezvous phases of the mission, in flight order (one duration column each).
+    phases: Vec<&'static str>,
 }
 
 fn col(name: &str, unit: &str) -> Column {
@@ -159,6 +166,16 @@ impl Layout {
         }
         columns.extend(CONTACT.iter().chain(NAV.iter()).map(|(n, u)| col(n, u)));
         columns.extend(NAV_FINAL.iter().map(|(n, u, _)| col(n, u)));
+        let phases: Vec<&'static str> = mission
+            .rendezvous
+            .as_ref()
+            .map(|r| r.phases.iter().map(|&i| PHASES[i]).collect())
+            .unwrap_or_default();
+        columns.extend(
+            phases
+                .iter()
+                .map(|p| col(&format!("phase.{p}.duration_s"), "s")),
+        );
         for d in dispersions {
             columns.extend(
                 apply::columns(d, mission)
@@ -170,6 +187,7 @@ impl Layout {
             columns,
             has_target,
             has_ports,
+            phases,
         }
     }
 
@@ -284,7 +302,16 @@ impl Layout {
             opt(c.map(|c| c.peak_load_n)),
             opt(c.map(|c| f64::from(u8::from(c.outcome == "docked")))),
         ]);
-        out.extend(std::iter::repeat_n(Cell::Empty, NAV.len()));
+        let tpi = s.phases.iter().find(|p| p.name == "TPI");
+        out.extend([
+            opt(tpi.and_then(|p| p.nav_pos_error_start_m)),
+            opt(tpi.and_then(|p| p.nav_vel_error_start_m_s)),
+            opt(s
+                .rendezvous
+                .as_ref()
+                .and_then(|r| r.docking.as_ref())
+                .and_then(|d| d.nav_error_last_m)),
+        ]);
         // Read through JSON so that the runner's navigation summary may grow freely.
         let nav = s.nav.as_ref().and_then(|n| serde_json::to_value(n).ok());
         for (_, _, pointer) in NAV_FINAL {
@@ -293,6 +320,14 @@ impl Layout {
                 .and_then(|n| n.pointer(pointer))
                 .and_then(|v| v.as_f64());
             out.push(opt(x));
+        }
+        // Phase durations (empty for a phase the run did not reach).
+        for p in &self.phases {
+            out.push(opt(s
+                .phases
+                .iter()
+                .find(|r| r.name == *p)
+                .map(|r| r.duration_s)));
         }
         out
     }

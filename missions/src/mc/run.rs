@@ -78,6 +78,46 @@ fn reason_of(error: &str) -> &'static str {
     }
 }
 
+/// Whether a run that completed failed its docking: a mission whose `[rendezvous]` sequence
+/// has a "docking" phase, or a run whose contact segment armed, succeeds only with a hard
+/// dock. The reason is the contact outcome (`missed_capture`, `bounced_off`,
+/// `structural_limit`, `timeout`, ... of `summary.contact`), or `no_contact` when the
+/// docking phase never brought the probe to the drogue (the message then gives the docking
+/// phase's own outcome).
+fn docking_failure(mission: &Mission, s: &Summary) -> Option<(&'static str, String)> {
+    let docking_phase = mission.rendezvous.as_ref().is_some_and(|r| {
+        r.phases
+            .iter()
+            .any(|&i| crate::model::rendezvous::PHASES[i] == "docking")
+    });
+    match &s.contact {
+        Some(c) if c.outcome == "docked" => None,
+        Some(c) => {
+            let reason = match c.outcome.as_str() {
+                "missed_capture" => "missed_capture",
+                "bounced_off" => "bounced_off",
+                "structural_limit" => "structural_limit",
+                "timeout" => "contact_timeout",
+                "no_contact" => "no_contact",
+                _ => "not_docked",
+            };
+            Some((reason, format!("docking contact ended {}", c.outcome)))
+        }
+        None if docking_phase => {
+            let phase = s
+                .rendezvous
+                .as_ref()
+                .and_then(|r| r.docking.as_ref())
+                .map_or("did not start", |d| d.outcome.as_str());
+            Some((
+                "no_contact",
+                format!("no docking contact: the docking phase {phase}"),
+            ))
+        }
+        None => None,
+    }
+}
+
 /// The result of flying a dispersed mission once.
 pub(crate) struct Flight {
     pub summary: Option<Summary>,
@@ -132,7 +172,7 @@ pub(crate) fn fly(
         }
         Ok(Ok((s, r))) => {
             let failure = match &s.outcome {
-                Outcome::Completed => None,
+                Outcome::Completed => docking_failure(mission, &s),
                 Outcome::Failed { error } => Some((reason_of(error), error.clone())),
             };
             (Some(s), r, failure)

@@ -461,7 +461,8 @@ impl Fsw {
                     .and_then(|c| c.estimate)
                     .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
             });
-            let phase_truth = phase_truth(vehicles, self.orbiter, self.target, truth);
+            let mut phase_truth = phase_truth(vehicles, self.orbiter, self.target, truth);
+            phase_truth.nav_error = relative_nav_error(&nav, know.target, truth);
             let names = [self.name.clone(), self.target_name.clone()];
             let mut ev = Vec::new();
             seq.step(
@@ -1050,6 +1051,22 @@ fn knowledge(
     }
 }
 
+/// Errors (position m, velocity m/s) of the relative state the software knows (its orbiter
+/// estimate `nav` against its target estimate `target_eci`, in the target LVLH) against the
+/// true relative state; for the phase bookkeeping only (never seen by the software).
+fn relative_nav_error(
+    nav: &InertialState,
+    target_eci: Option<(Vector3<f64>, Vector3<f64>)>,
+    truth: &Truth,
+) -> Option<(f64, f64)> {
+    let (r_t, v_t) = target_eci?;
+    let ts = truth.target?;
+    let (r_est, v_est) = Lvlh::new(r_t, v_t).relative_from_eci(&nav.r_eci_m, &nav.v_eci_mps);
+    let (r_true, v_true) =
+        Lvlh::new(ts.r_eci, ts.v_eci).relative_from_eci(&truth.orbiter.r_eci, &truth.orbiter.v_eci);
+    Some(((r_est - r_true).norm(), (v_est - v_true).norm()))
+}
+
 /// Truth figures for the phase bookkeeping of the summary (never seen by the software).
 fn phase_truth(
     vehicles: &[VehicleSim],
@@ -1072,5 +1089,6 @@ fn phase_truth(
         ],
         range_m,
         speed_m_s,
+        nav_error: None,
     }
 }

@@ -70,6 +70,13 @@ pub struct PhaseReport {
     pub range_end_m: f64,
     /// True relative speed (target LVLH) at the phase end, m/s.
     pub speed_end_m_s: f64,
+    /// Error of the flight software's relative position (target LVLH) at the phase start,
+    /// when the phase's maneuver is re-solved, m; `None` without a target estimate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nav_pos_error_start_m: Option<f64>,
+    /// Error of its relative velocity there, m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nav_vel_error_start_m_s: Option<f64>,
 }
 
 /// What the harness hands the sequencer of the truth, for the phase bookkeeping only
@@ -84,6 +91,9 @@ pub(crate) struct PhaseTruth {
     pub range_m: f64,
     /// True relative speed in the target LVLH, m/s.
     pub speed_m_s: f64,
+    /// Errors of the software's relative position (m) and velocity (m/s) in the target LVLH
+    /// against truth, when it has a target estimate.
+    pub nav_error: Option<(f64, f64)>,
 }
 
 /// What the software knows of the target and the relative state at `t`.
@@ -344,6 +354,8 @@ impl Sequencer {
                 range_start_m: s.range_m,
                 range_end_m: truth.range_m,
                 speed_end_m_s: truth.speed_m_s,
+                nav_pos_error_start_m: s.nav_error.map(|e| e.0),
+                nav_vel_error_start_m_s: s.nav_error.map(|e| e.1),
             });
         }
         ev.push((
