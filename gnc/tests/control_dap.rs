@@ -506,3 +506,27 @@ fn control_dap_inertial_rate_hold() {
         assert!(max_dev[k] <= cfg.rate_deadband_rad_s[k]);
     }
 }
+
+/// `set_deadbands` replaces the attitude and rate deadbands of every axis law (the docking
+/// coast's tight rate hold) and keeps the rest; a negative deadband is rejected and leaves the
+/// DAP as it was.
+#[test]
+fn regress_dap_set_deadbands_rebuilds_the_axis_laws() {
+    let mut dap = CoastDap::new(CoastDapConfig::primary(), orbiter_selector()).unwrap();
+    let before = dap.axis_laws()[0];
+    let rate = 0.02f64.to_radians();
+    dap.set_deadbands(Vector3::repeat(0.02), Vector3::repeat(rate))
+        .unwrap();
+    for law in dap.axis_laws() {
+        assert_eq!((law.deadband_rad, law.rate_limit_rad_s), (0.02, rate));
+        assert!((law.drift_rate_rad_s - dap.config().drift_rate_fraction * rate).abs() < 1e-15);
+    }
+    assert_eq!(dap.axis_laws()[0].accel_pos, before.accel_pos);
+    assert_eq!(dap.config().cycle_s, CoastDapConfig::primary().cycle_s);
+    let cfg = *dap.config();
+    assert!(
+        dap.set_deadbands(Vector3::repeat(0.02), Vector3::new(rate, -1.0, rate))
+            .is_err()
+    );
+    assert_eq!(*dap.config(), cfg);
+}

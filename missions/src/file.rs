@@ -66,7 +66,7 @@ use serde::de::{self, Deserializer, MapAccess, Visitor};
 use std::borrow::Cow;
 use std::fmt;
 use vehicles::located::Located;
-use vehicles::units::{Angle, AngularRate, Length, Quantity, Speed, Time, Vec3};
+use vehicles::units::{Angle, AngularRate, Length, Mass, Quantity, Speed, Time, Vec3};
 
 /// A whole mission file.
 #[derive(Debug, Deserialize, JsonSchema)]
@@ -362,6 +362,9 @@ pub struct VehicleEntry {
     pub initial_state: Located<InitialStateSpec>,
     /// Initial attitude and rate.
     pub initial_attitude: Located<AttitudeSpec>,
+    /// Propellant loaded for this mission, per tank (`{ oms_left = "8000 kg" }`), at most
+    /// the vehicle file's load (its tanks' capacity); tanks not named keep the file's load.
+    pub propellant: Option<Located<std::collections::BTreeMap<String, Located<Quantity<Mass>>>>>,
 }
 
 /// Open-loop command kinds.

@@ -579,3 +579,56 @@ fn regress_bad_input_mutations_never_panic() {
     }
     assert!(errors > 100, "only {errors} mutations were rejected");
 }
+
+/// The orbiter entry of the base mission with a `propellant` loading line.
+fn with_loading(line: &str) -> String {
+    edit(
+        "initial_attitude = { frame = \"eci\", quaternion = [0, 0, 0, 1] }",
+        &format!("initial_attitude = {{ frame = \"eci\", quaternion = [0, 0, 0, 1] }}\n{line}"),
+    )
+}
+
+#[test]
+fn regress_bad_input_propellant_loading() {
+    // A loading below the file's: accepted, and it changes the tank.
+    let t = with_loading("propellant = { oms_left = \"8000 kg\", rcs_forward = \"1000 lb\" }");
+    let m = load_mission_str(&t, &mission_path()).unwrap_or_else(|e| panic!("{e}"));
+    let o = m.vehicles.iter().find(|v| v.name == "orbiter").unwrap();
+    let kg = |n: &str| {
+        o.model
+            .tanks
+            .iter()
+            .find(|k| k.name == n)
+            .unwrap()
+            .propellant_kg
+    };
+    assert_eq!(kg("oms_left"), 8000.0);
+    assert!((kg("rcs_forward") - 453.59237).abs() < 1e-6);
+    assert_eq!(kg("oms_right"), 10830.0);
+    // An unknown tank, more than the tank holds, a negative load, a wrong dimension.
+    run(
+        &with_loading("propellant = { oms_centre = \"100 kg\" }"),
+        want(
+            "\"100 kg\"",
+            "vehicles[1].propellant.oms_centre",
+            "vehicle `orbiter` has no tank `oms_centre`",
+            "one of: oms_left, oms_right, rcs_forward, rcs_aft",
+        ),
+    );
+    run(
+        &with_loading("propellant = { oms_left = \"11000 kg\" }"),
+        want(
+            "\"11000 kg\"",
+            "vehicles[1].propellant.oms_left",
+            "11000 kg is more than tank `oms_left` holds (10830 kg, the vehicle file's load)",
+            "0 <= load <= 10830 kg",
+        ),
+    );
+    let e = error_of(&with_loading("propellant = { oms_left = \"-1 kg\" }"));
+    assert!(
+        e.to_string().contains("vehicles[1].propellant.oms_left"),
+        "{e}"
+    );
+    let e = error_of(&with_loading("propellant = { oms_left = \"1 m\" }"));
+    assert!(e.to_string().contains("not of mass"), "{e}");
+}

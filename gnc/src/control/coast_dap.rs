@@ -379,16 +379,21 @@ impl CoastDap {
         })
     }
 
-    /// Replace the per-axis rate deadband (the phase plane's rate limit, rad/s) and rebuild
-    /// the axis laws; the rest of the configuration is kept. The docking coast of 9.10.2
-    /// (part3 section 7.8: the last feet are coasted) holds the target's rate more tightly
-    /// than the rendezvous holds do.
+    /// Replace the per-axis attitude deadband (rad) and rate deadband (the phase plane's rate
+    /// limit, rad/s) and rebuild the axis laws; the rest of the configuration is kept. The
+    /// docking coast of 9.10.2 (part3 section 7.8: the last feet are coasted) holds the
+    /// target's rate more tightly than the group's configured deadbands do.
     ///
     /// # Errors
     /// [`GncError::InvalidConfig`] if the new configuration fails [`CoastDapConfig::validate`]
     /// (the DAP is then unchanged).
-    pub fn set_rate_deadband(&mut self, rate_deadband_rad_s: Vector3<f64>) -> Result<(), GncError> {
+    pub fn set_deadbands(
+        &mut self,
+        attitude_deadband_rad: Vector3<f64>,
+        rate_deadband_rad_s: Vector3<f64>,
+    ) -> Result<(), GncError> {
         let cfg = CoastDapConfig {
+            attitude_deadband_rad,
             rate_deadband_rad_s,
             ..self.cfg
         };

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use vehicles::check;
 use vehicles::diag::SourceFile;
 use vehicles::located::Located;
+use vehicles::units::{Mass, Quantity};
 
 /// Candidate locations of a vehicle file named `rel` in the mission file `mission`: the
 /// mission file's folder, then each folder above it.
@@ -143,7 +144,10 @@ pub(crate) fn vehicles(
         )?;
         let initial_attitude =
             state::attitude(src, &v.initial_attitude, &format!("{key}.initial_attitude"))?;
-        let (file, model) = load_model(src, v, &key)?;
+        let (file, mut model) = load_model(src, v, &key)?;
+        if let Some(p) = &v.propellant {
+            load_propellant(src, p, &format!("{key}.propellant"), &mut model)?;
+        }
         out.push(MissionVehicle {
             name: names[i].clone(),
             role: match v.role.value {
@@ -158,6 +162,53 @@ pub(crate) fn vehicles(
     }
     reject_cycles(src, list, &out)?;
     Ok(out)
+}
+
+/// The mission's propellant loading of `model`'s tanks: each named tank must exist, each
+/// load be finite, >= 0 and at most the vehicle file's load (the capacity). The vehicle
+/// file's dry mass properties stay; the tank masses change (vehicles::dynamics).
+fn load_propellant(
+    src: &SourceFile<'_>,
+    loads: &Located<std::collections::BTreeMap<String, Located<Quantity<Mass>>>>,
+    key: &str,
+    model: &mut vehicles::model::VehicleModel,
+) -> Result<(), MissionError> {
+    let names: Vec<&str> = model.tanks.iter().map(|t| t.name.as_str()).collect();
+    let mut loaded = Vec::with_capacity(loads.value.len());
+    for (tank, q) in &loads.value {
+        let k = format!("{key}.{tank}");
+        let Some(i) = names.iter().position(|n| n == tank) else {
+            return Err(src
+                .at(
+                    q.span.clone(),
+                    k,
+                    format!("vehicle `{}` has no tank `{tank}`", model.name),
+                    Some(format!("one of: {}", names.join(", "))),
+                )
+                .into());
+        };
+        let kg = check::non_negative(src, q, &k, "propellant load")?;
+        let capacity = model.tanks[i].propellant_kg;
+        if kg > capacity {
+            return Err(src
+                .at(
+                    q.span.clone(),
+                    k,
+                    format!(
+                        "{} kg is more than tank `{tank}` holds ({} kg, the vehicle file's load)",
+                        check::show(kg),
+                        check::show(capacity)
+                    ),
+                    Some(format!("0 <= load <= {} kg", check::show(capacity))),
+                )
+                .into());
+        }
+        loaded.push((i, kg));
+    }
+    for (i, kg) in loaded {
+        model.tanks[i].propellant_kg = kg;
+    }
+    Ok(())
 }
 
 /// Relative states must end at a vehicle with an absolute state.

@@ -316,12 +316,28 @@ impl Control {
         rate_deadband_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
         self.set_mode(model, t, group, DapMode::InertialRateHold { omega_body })?;
-        if let Some(db) = rate_deadband_rad_s {
-            self.dap(model, t.secs())?
-                .set_rate_deadband(Vector3::repeat(db))
-                .map_err(control_err(t.secs(), "coast DAP rate deadband"))?;
+        let attitude = self.settings.dap(group).attitude_deadband_rad;
+        match rate_deadband_rad_s {
+            Some(rate) => self.set_deadbands(model, t, attitude, Vector3::repeat(rate)),
+            None => Ok(()),
         }
-        Ok(())
+    }
+
+    /// Replace the active DAP's deadbands (attitude rad, rate rad/s, per body axis) until the
+    /// next mode change.
+    ///
+    /// # Errors
+    /// Jet selection; a deadband the DAP rejects.
+    fn set_deadbands(
+        &mut self,
+        model: &VehicleModel,
+        t: SimTime,
+        attitude_rad: Vector3<f64>,
+        rate_rad_s: Vector3<f64>,
+    ) -> Result<(), MissionError> {
+        self.dap(model, t.secs())?
+            .set_deadbands(attitude_rad, rate_rad_s)
+            .map_err(control_err(t.secs(), "coast DAP deadbands"))
     }
 
     /// The direct firings of this cycle ([`Self::fire_direct`]), once.
@@ -396,12 +412,15 @@ impl Control {
         self.group = group;
         self.hold_converged = false;
         let drift = matches!(mode, DapMode::FreeDrift);
-        let configured = self.settings.dap(group).rate_deadband_rad_s;
+        let cfg = self.settings.dap(group);
         let dap = self.dap(model, t.secs())?;
-        // A mode starts on the group's configured deadbands (a rate hold may tighten them).
-        if dap.config().rate_deadband_rad_s != configured {
-            dap.set_rate_deadband(configured)
-                .map_err(control_err(t.secs(), "coast DAP rate deadband"))?;
+        // A mode starts on the group's configured deadbands ([`Self::set_deadbands`] may
+        // change them for the mode).
+        if dap.config().rate_deadband_rad_s != cfg.rate_deadband_rad_s
+            || dap.config().attitude_deadband_rad != cfg.attitude_deadband_rad
+        {
+            dap.set_deadbands(cfg.attitude_deadband_rad, cfg.rate_deadband_rad_s)
+                .map_err(control_err(t.secs(), "coast DAP deadbands"))?;
         }
         dap.set_mode(mode);
         if !self.dap_active {
