@@ -362,6 +362,20 @@ pub struct VehicleEntry {
     pub initial_state: Located<InitialStateSpec>,
     /// Initial attitude and rate.
     pub initial_attitude: Located<AttitudeSpec>,
+    /// The attitude the vehicle's own controller holds, from its initial attitude: "lvlh"
+    /// (fixed in its own LVLH frame, turning at the orbital rate) or "inertial". Needs
+    /// `[attitude_control]` in the vehicle file. Omitted: no attitude control.
+    pub attitude_hold: Option<Located<AttitudeHoldName>>,
+}
+
+/// Attitude holds a vehicle's own controller can fly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AttitudeHoldName {
+    /// Hold the initial attitude fixed in the vehicle's own LVLH frame.
+    Lvlh,
+    /// Hold the initial inertial attitude.
+    Inertial,
 }
 
 /// Open-loop command kinds.

@@ -133,6 +133,18 @@ pub struct MissionVehicle {
     pub initial_state: InitialState,
     /// Initial attitude and rate.
     pub initial_attitude: InitialAttitude,
+    /// The attitude its own controller (`VehicleModel::attitude_control`) holds, if any.
+    pub attitude_hold: Option<AttitudeHoldMode>,
+}
+
+/// What attitude a vehicle's own controller holds (`attitude_hold` of `[[vehicles]]`); the
+/// held attitude is the vehicle's initial one (`vehicles::attitude_control::HoldReference`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttitudeHoldMode {
+    /// Fixed in the vehicle's own LVLH frame, turning at the orbital rate.
+    Lvlh,
+    /// Fixed in ECI.
+    Inertial,
 }
 
 /// Initial translational state of a vehicle.

@@ -1,6 +1,6 @@
 //! `summary.json`: what a run did, in numbers a user (or a Monte Carlo batch) reads.
 
-use crate::model::Role;
+use crate::model::{AttitudeHoldMode, Role};
 use crate::runner::VehicleSim;
 use serde::{Deserialize, Serialize};
 use sim::constants::MU_EARTH;
@@ -151,6 +151,35 @@ pub struct VehicleSummary {
     pub dv_sensed_m_s: f64,
     /// Final state.
     pub final_state: FinalState,
+    /// The vehicle's own attitude hold (`attitude_hold` of its mission entry; absent
+    /// without one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attitude_hold: Option<AttitudeHoldSummary>,
+}
+
+/// What a vehicle's own attitude controller (a target's CMGs) did. Figures are taken at the
+/// end of every integration arc (every telemetry sample and flight-software wake-up at
+/// least); the docking contact segment's own sub-steps are not seen.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AttitudeHoldSummary {
+    /// "lvlh" or "inertial".
+    pub mode: String,
+    /// Largest angle between the body and the held attitude (deg).
+    pub max_error_deg: f64,
+    /// That angle at the end (deg).
+    pub final_error_deg: f64,
+    /// Largest stored momentum magnitude (N m s).
+    pub peak_momentum_nms: f64,
+    /// Stored momentum magnitude at the end (N m s).
+    pub final_momentum_nms: f64,
+    /// The hardware's momentum capacity (N m s).
+    pub momentum_capacity_nms: f64,
+    /// When the stored momentum first reached the capacity with the law asking to load the
+    /// gyros further (s, to the arcs' resolution; absent if it never did).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub saturated_at_s: Option<f64>,
+    /// Time spent at capacity, unable to load the gyros further (s).
+    pub saturated_s: f64,
 }
 
 impl VehicleSummary {
@@ -192,6 +221,22 @@ impl VehicleSummary {
             propellant_used_kg: tanks.iter().map(|t| t.used_kg).sum(),
             tanks,
             dv_sensed_m_s: v.dv_sensed_m_s(),
+            attitude_hold: v.hold.as_ref().zip(v.hold_stats.as_ref()).map(|(h, st)| {
+                AttitudeHoldSummary {
+                    mode: match st.mode {
+                        AttitudeHoldMode::Lvlh => "lvlh",
+                        AttitudeHoldMode::Inertial => "inertial",
+                    }
+                    .to_string(),
+                    max_error_deg: st.max_error_rad.to_degrees(),
+                    final_error_deg: st.error_rad.to_degrees(),
+                    peak_momentum_nms: st.peak_momentum_nms,
+                    final_momentum_nms: v.cmg_momentum_nms(),
+                    momentum_capacity_nms: h.control.momentum_capacity_nms,
+                    saturated_at_s: st.first_saturation_s,
+                    saturated_s: st.saturated_s,
+                }
+            }),
             final_state: FinalState {
                 r_eci_m: s.r_eci.into(),
                 v_eci_m_s: s.v_eci.into(),

@@ -4,7 +4,12 @@
 //! State vector (length [`VEHICLE_STATE_LEN`]):
 //! `[r_eci (3), v_eci (3), q_eci_to_body (4: i, j, k, w), omega_body (3),
 //!   tank propellant (MAX_TANKS), gimbal (MAX_GIMBALLED x [pitch, pitch rate, yaw, yaw rate]),
-//!   sensed delta-v vector ECI (3), sensed delta-v magnitude (1)]`.
+//!   sensed delta-v vector ECI (3), sensed delta-v magnitude (1),
+//!   stored control-moment-gyro momentum, body axes (3)]`.
+//!
+//! The CMG momentum states stay zero unless the ODE has an attitude hold
+//! ([`VehicleOde::hold`], `crate::attitude_control`): then the controller's torque acts on
+//! the body and dh/dt = -tau - omega x h.
 //!
 //! The sensed delta-v states integrate the non-gravitational acceleration (what an ideal
 //! accelerometer measures); the magnitude state integrates |a|, which equals
@@ -16,6 +21,7 @@
 //! J = J_O - M P(c), dJ/dt = sum(mdot_i P(p_i)) - Mdot P(c) - M dP(c)/dt, where
 //! P(x) = |x|^2 I - x x^T and c the centre of mass.
 
+use crate::attitude_control::{AttitudeHold, cmg_output};
 use crate::model::{MAX_GIMBALLED, MAX_TANKS, VehicleModel};
 use crate::propulsion::{Actuators, gimbal_axis_rates, gimballed_direction, mass_flow};
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
@@ -34,11 +40,54 @@ pub const IDX_GIMBAL: usize = IDX_TANKS + MAX_TANKS;
 pub const IDX_DV: usize = IDX_GIMBAL + 4 * MAX_GIMBALLED;
 /// Index of the sensed delta-v magnitude.
 pub const IDX_DV_MAG: usize = IDX_DV + 3;
+/// Index of the stored CMG momentum, body axes (N m s).
+pub const IDX_CMG_H: usize = IDX_DV_MAG + 1;
 /// Length of the vehicle state vector.
-pub const VEHICLE_STATE_LEN: usize = IDX_DV_MAG + 1;
+pub const VEHICLE_STATE_LEN: usize = IDX_CMG_H + 3;
 
 /// A packed vehicle state.
 pub type VehicleState = SVector<f64, VEHICLE_STATE_LEN>;
+
+/// Length of the state without the CMG momentum: a vehicle without an attitude hold is
+/// integrated on it ([`CoreOde`]). DOP853's error norm is an RMS over the components, so three
+/// more (constant) components would change every other vehicle's step sizes, and with them
+/// results that are sensitive at the 1e-12 level (the skylab mission's braking).
+pub const CORE_STATE_LEN: usize = IDX_CMG_H;
+
+/// The state without the CMG momentum.
+pub type CoreState = SVector<f64, CORE_STATE_LEN>;
+
+/// The vehicle ODE on [`CoreState`], the CMG momentum held at `h_body_nms`: for a vehicle
+/// without an attitude hold (`ode.hold` is `None`), whose momentum states never change.
+pub struct CoreOde<'o, 'a> {
+    /// The full ODE.
+    pub ode: &'o mut VehicleOde<'a>,
+    /// The stored momentum, held (N m s, body axes).
+    pub h_body_nms: Vector3<f64>,
+}
+
+impl CoreOde<'_, '_> {
+    /// The full state of a core state.
+    pub fn full(&self, y: &CoreState) -> VehicleState {
+        let mut full = VehicleState::zeros();
+        full.fixed_rows_mut::<CORE_STATE_LEN>(0).copy_from(y);
+        full.fixed_rows_mut::<3>(IDX_CMG_H)
+            .copy_from(&self.h_body_nms);
+        full
+    }
+}
+
+/// The core part of a full state.
+pub fn core_state(y: &VehicleState) -> CoreState {
+    y.fixed_rows::<CORE_STATE_LEN>(0).into_owned()
+}
+
+impl Ode<CORE_STATE_LEN> for CoreOde<'_, '_> {
+    fn derivative(&mut self, t: f64, y: &CoreState) -> CoreState {
+        let full = self.full(y);
+        core_state(&self.ode.derivative(t, &full))
+    }
+}
 
 /// Pack an initial state: rigid state, full tanks, gimbals at rest at zero.
 pub fn initial_state(model: &VehicleModel, rigid: &RigidState) -> VehicleState {
@@ -68,13 +117,26 @@ pub fn gimbal_angles(y: &VehicleState, slot: usize) -> (f64, f64) {
     (y[b], y[b + 2])
 }
 
-/// Renormalise the quaternion, clamp gimbal states onto their stops and empty tanks onto
-/// zero after an integration arc (integration error can leave them a hair outside).
+/// Stored CMG momentum, body axes (N m s).
+pub fn cmg_momentum(y: &VehicleState) -> Vector3<f64> {
+    y.fixed_rows::<3>(IDX_CMG_H).into_owned()
+}
+
+/// Renormalise the quaternion, clamp gimbal states onto their stops, empty tanks onto zero
+/// and the stored CMG momentum onto its capacity after an integration arc (integration error
+/// can leave them a hair outside).
 pub fn tidy(model: &VehicleModel, y: &mut VehicleState) {
     let q = Quaternion::new(y[IDX_Q + 3], y[IDX_Q], y[IDX_Q + 1], y[IDX_Q + 2]).normalize();
     y.fixed_rows_mut::<4>(IDX_Q).copy_from(&q.coords);
     for k in 0..MAX_TANKS {
         y[IDX_TANKS + k] = y[IDX_TANKS + k].max(0.0);
+    }
+    if let Some(c) = model.attitude_control {
+        let h = cmg_momentum(y);
+        if h.norm() > c.momentum_capacity_nms {
+            let clamped = h * (c.momentum_capacity_nms / h.norm());
+            y.fixed_rows_mut::<3>(IDX_CMG_H).copy_from(&clamped);
+        }
     }
     for e in &model.engines {
         if let (Some(g), Some(slot)) = (e.gimbal, e.gimbal_slot) {
@@ -170,7 +232,8 @@ pub fn propulsion(
 }
 
 /// The vehicle ODE for one integration arc: model, environment, actuator state held fixed,
-/// and an optional extra load (e.g. contact) constant over the arc.
+/// an optional extra load (e.g. contact) constant over the arc, and the vehicle's own
+/// attitude hold if it flies one.
 pub struct VehicleOde<'a> {
     /// Hardware.
     pub model: &'a VehicleModel,
@@ -182,6 +245,9 @@ pub struct VehicleOde<'a> {
     pub drag_cd_area_m2: Option<f64>,
     /// Additional constant loads.
     pub extra: Loads,
+    /// The vehicle's own attitude controller on the true state (a target's CMGs), if it
+    /// holds an attitude; `None`: no control torque, the momentum states stay constant.
+    pub hold: Option<&'a AttitudeHold>,
 }
 
 impl Ode<VEHICLE_STATE_LEN> for VehicleOde<'_> {
@@ -223,9 +289,25 @@ impl Ode<VEHICLE_STATE_LEN> for VehicleOde<'_> {
             // With Cd A in place of Cd A / m the drag "acceleration" is the drag force (N).
             force_eci += sim::atmosphere::drag_acceleration(&k.r_eci, &k.v_eci, cda);
         }
+        let h_body = cmg_momentum(y);
+        let cmg = self.hold.map(|hold| {
+            let (q_ref, w_ref) = hold.reference.target(&k.r_eci, &k.v_eci);
+            cmg_output(
+                &hold.control,
+                &mp.inertia_body_kg_m2,
+                &uq,
+                &k.omega_body,
+                &q_ref,
+                &w_ref,
+                &h_body,
+                hold.full,
+            )
+        });
         let loads = Loads {
             force_eci_n: force_eci,
-            torque_body_nm: prop.torque_body_nm + self.extra.torque_body_nm,
+            torque_body_nm: prop.torque_body_nm
+                + self.extra.torque_body_nm
+                + cmg.map_or(Vector3::zeros(), |c| c.torque_body_nm),
         };
         let ip = InertialProperties {
             inertia_inv: mp
@@ -255,6 +337,9 @@ impl Ode<VEHICLE_STATE_LEN> for VehicleOde<'_> {
         }
         d.fixed_rows_mut::<3>(IDX_DV).copy_from(&rates.a_sensed_eci);
         d[IDX_DV_MAG] = rates.a_sensed_eci.norm();
+        if let Some(c) = cmg {
+            d.fixed_rows_mut::<3>(IDX_CMG_H).copy_from(&c.h_dot_body_nm);
+        }
         d
     }
 }

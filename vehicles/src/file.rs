@@ -68,12 +68,20 @@
 //!
 //! [docking_lights]                # on a target: the four lights of 9.10.1
 //! ...
+//!
+//! [attitude_control]              # a target's own controller (crate::attitude_control)
+//! kind = "cmg"
+//! max_torque = "217 N m"          # each body axis
+//! momentum_capacity = "6900 ft lbf s"
+//! bandwidth = "0.02 rad/s"        # closed-loop natural frequency
+//! damping = 0.7
 //! ```
 
 use crate::located::Located;
 use crate::units::{
-    Angle, AngularAccel, AngularDamping, AngularRate, AngularStiffness, Area, Damping, Force,
-    Inertia, InverseTimeSquared, Length, Mass, Quantity, Speed, Stiffness, Time, Torque, Vec3,
+    Angle, AngularAccel, AngularDamping, AngularMomentum, AngularRate, AngularStiffness, Area,
+    Damping, Force, Inertia, InverseTimeSquared, Length, Mass, Quantity, Speed, Stiffness, Time,
+    Torque, Vec3,
 };
 use schemars::JsonSchema;
 use serde::Deserialize;
@@ -109,6 +117,9 @@ pub struct VehicleFile {
     pub sensors: crate::sensors::file::SensorsSection,
     /// The four docking light sources of 9.10.1 (on a target); omitted: none.
     pub docking_lights: Option<crate::sensors::file::DockingLightsSection>,
+    /// The vehicle's own attitude-control hardware (a target's CMGs); omitted: none. A
+    /// mission's `attitude_hold` needs it.
+    pub attitude_control: Option<AttitudeControlSection>,
 }
 
 /// `[vehicle]`.
@@ -417,6 +428,32 @@ pub struct DrogueSection {
     pub friction: Located<f64>,
     /// Coefficient of restitution of the probe head on the cone, 0 to 1.
     pub restitution: Located<f64>,
+}
+
+/// Kinds of attitude-control hardware.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AttitudeControlKindName {
+    /// Control moment gyros: an ideal torque source with a torque limit per axis and a
+    /// momentum storage capacity.
+    Cmg,
+}
+
+/// `[attitude_control]`: the vehicle's own attitude controller (truth hardware, not the
+/// orbiter's flight software; `crate::attitude_control`). Every key is required.
+#[derive(Debug, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AttitudeControlSection {
+    /// Hardware kind: "cmg".
+    pub kind: Located<AttitudeControlKindName>,
+    /// Largest control torque about each body axis (> 0).
+    pub max_torque: Located<Quantity<Torque>>,
+    /// Momentum storage capacity: the largest magnitude of the stored angular momentum (> 0).
+    pub momentum_capacity: Located<Quantity<AngularMomentum>>,
+    /// Closed-loop natural frequency of the attitude loop (> 0).
+    pub bandwidth: Located<Quantity<AngularRate>>,
+    /// Closed-loop damping ratio (> 0, at most 2).
+    pub damping: Located<f64>,
 }
 
 /// `[drag]`.

@@ -7,8 +7,10 @@
 //! moments); unit vectors within 1e-6 of norm 1 (rejected with their norm, never normalised);
 //! docking `up` normal to `axis`, the docking mechanism's data (`load/docking.rs`); tanks
 //! referenced by engines and jets exist; at most [`MAX_TANKS`] tanks and [`MAX_GIMBALLED`]
-//! gimballed engines.
+//! gimballed engines; `[attitude_control]` limits, capacity, bandwidth positive and damping in
+//! (0, 2] (`load/attitude_control.rs`).
 
+mod attitude_control;
 mod docking;
 mod frame;
 mod mass;
@@ -94,6 +96,10 @@ pub fn resolve(src: &SourceFile<'_>, file: &VehicleFile) -> Result<VehicleModel,
         drag,
         sensors,
         docking_lights,
+        attitude_control: match &file.attitude_control {
+            Some(a) => Some(attitude_control::attitude_control(src, a)?),
+            None => None,
+        },
     })
 }
 

@@ -36,6 +36,34 @@ pub struct VehicleModel {
     pub sensors: Sensors,
     /// The four docking light sources of 9.10.1 on a target (`[docking_lights]`).
     pub docking_lights: Option<DockingLights>,
+    /// The vehicle's own attitude-control hardware (`[attitude_control]`), if any.
+    pub attitude_control: Option<AttitudeControl>,
+}
+
+/// Kind of attitude-control hardware.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttitudeControlKind {
+    /// Control moment gyros (Skylab's three double-gimbal CMGs): modelled as an ideal torque
+    /// source with a per-axis torque limit and a momentum storage capacity (no gimbal
+    /// kinematics or singularities).
+    Cmg,
+}
+
+/// The vehicle's own attitude controller (`[attitude_control]`), SI. The control law is in
+/// `crate::attitude_control`: PD on the attitude error quaternion's vector part and the rate
+/// error, gains J wn^2 and 2 zeta wn J from the current inertia J.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeControl {
+    /// Hardware kind.
+    pub kind: AttitudeControlKind,
+    /// Largest control torque about each body axis (N m).
+    pub max_torque_nm: f64,
+    /// Largest magnitude of the stored angular momentum (N m s).
+    pub momentum_capacity_nms: f64,
+    /// Closed-loop natural frequency wn of the attitude loop (rad/s).
+    pub bandwidth_rad_s: f64,
+    /// Closed-loop damping ratio zeta.
+    pub damping_ratio: f64,
 }
 
 /// The dry vehicle as one rigid body.

@@ -176,6 +176,14 @@ dimension!(
     "lbf ft s/deg" => factor::POUND_FORCE * factor::FOOT / factor::DEGREE]
 );
 
+dimension!(
+    /// Angular momentum (SI: N m s = kg m^2/s), e.g. a control moment gyro's storage
+    /// capacity (Skylab's: about 2,300 ft lbf s per gyro).
+    AngularMomentum, "an angular momentum", ["N m s" => 1.0, "kg m^2/s" => 1.0,
+    "kN m s" => 1e3, "ft lbf s" => factor::POUND_FORCE * factor::FOOT,
+    "lbf ft s" => factor::POUND_FORCE * factor::FOOT]
+);
+
 /// Every dimension's name and units, to recognise a unit of the wrong dimension.
 const ALL_DIMENSIONS: &[(&str, &[Unit])] = &[
     (Mass::NAME, Mass::UNITS),
@@ -197,6 +205,7 @@ const ALL_DIMENSIONS: &[(&str, &[Unit])] = &[
     (Damping::NAME, Damping::UNITS),
     (AngularStiffness::NAME, AngularStiffness::UNITS),
     (AngularDamping::NAME, AngularDamping::UNITS),
+    (AngularMomentum::NAME, AngularMomentum::UNITS),
 ];
 
 /// Why a quantity string could not be read. The `Display` form is one line,
@@ -707,6 +716,8 @@ mod tests {
             parse_quantity::<AngularDamping>("3 N\u{b7}m\u{b7}s/rad"),
             Ok(3.0)
         );
+        assert_eq!(parse_quantity::<AngularMomentum>("1 ft lbf s"), Ok(lbf_ft));
+        assert_eq!(parse_quantity::<AngularMomentum>("2 kg m^2/s"), Ok(2.0));
         let e = parse_quantity::<Stiffness>("5 N m/rad").err();
         assert!(
             matches!(e, Some(UnitError::WrongDimension { found, .. }) if found == AngularStiffness::NAME)

@@ -527,3 +527,56 @@ fn regress_bad_vehicle_drogue_negative_friction() {
         "friction coefficient >= 0",
     );
 }
+
+/// The orbiter file with an `[attitude_control]` section whose `key` line is `line`.
+fn with_attitude_control(key: &str, line: &str) -> String {
+    let mut section = String::from("\n[attitude_control]\n");
+    for (k, v) in [
+        ("kind", "\"cmg\""),
+        ("max_torque", "\"160 lbf ft\""),
+        ("momentum_capacity", "\"6900 ft lbf s\""),
+        ("bandwidth", "\"0.02 rad/s\""),
+        ("damping", "0.7"),
+    ] {
+        if k == key {
+            section.push_str(line);
+        } else {
+            section.push_str(&format!("{k} = {v}"));
+        }
+        section.push('\n');
+    }
+    format!("{}{section}", good())
+}
+
+#[test]
+fn regress_bad_vehicle_attitude_control_damping() {
+    let t = with_attitude_control("damping", "damping = 2.75");
+    case(
+        &t,
+        "2.75",
+        "attitude_control.damping",
+        "damping ratio 2.75 is outside (0, 2]",
+        "0 < damping <= 2",
+    );
+}
+
+#[test]
+fn regress_bad_vehicle_attitude_control_negative_torque() {
+    let t = with_attitude_control("max_torque", "max_torque = \"-3 N m\"");
+    case(
+        &t,
+        "\"-3 N m\"",
+        "attitude_control.max_torque",
+        "torque limit -3 N m is not positive",
+        "torque limit > 0",
+    );
+}
+
+#[test]
+fn regress_bad_vehicle_attitude_control_unknown_kind() {
+    let t = with_attitude_control("kind", "kind = \"wheel\"");
+    let d = diag(&t);
+    assert_eq!(d.key_path, "attitude_control.kind", "{d}");
+    assert_eq!((d.line, d.column), locate(&t, "\"wheel\""), "{d}");
+    assert!(d.to_string().contains("cmg"), "{d}");
+}

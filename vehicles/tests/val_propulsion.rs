@@ -64,6 +64,7 @@ fn test_vehicle(start_s: f64, tail_off_s: f64) -> VehicleModel {
         },
         sensors: Default::default(),
         docking_lights: None,
+        attitude_control: None,
     }
 }
 
@@ -97,6 +98,7 @@ fn val_burn_delta_v_matches_rocket_equation() {
         act: &act,
         drag_cd_area_m2: None,
         extra: Loads::default(),
+        hold: None,
     };
     // Split at the kinks of the thrust profile, as the executive does.
     let mut y = y0;
@@ -148,6 +150,7 @@ fn val_inertia_rate_matches_finite_difference() {
         act: &act,
         drag_cd_area_m2: None,
         extra: Loads::default(),
+        hold: None,
     };
     let d = ode.derivative(0.0, &y);
     let mdot = d[13];
@@ -191,6 +194,7 @@ fn val_jet_torque_and_translation() {
         act: &act,
         drag_cd_area_m2: None,
         extra: Loads::default(),
+        hold: None,
     };
     let d = ode.derivative(0.0, &y);
     let mp = mass_properties(&model, &tank_masses(&y));
@@ -223,6 +227,7 @@ fn regress_coast_is_unchanged_by_empty_actuators() {
         act: &act,
         drag_cd_area_m2: None,
         extra: Loads::default(),
+        hold: None,
     };
     let mut int = Dop853::new(Tolerances::default(), 60.0);
     let y = int.integrate(&mut ode, 0.0, &y0, 5_000.0).unwrap();

@@ -1,9 +1,10 @@
-//! `[[vehicles]]`: names, roles, vehicle files, initial states and attitudes.
+//! `[[vehicles]]`: names, roles, vehicle files, initial states and attitudes, attitude holds
+//! (only for a vehicle whose file has `[attitude_control]`).
 
 use super::state;
 use crate::error::MissionError;
-use crate::file::{RoleName, VehicleEntry};
-use crate::model::{InitialState, MissionVehicle, Role};
+use crate::file::{AttitudeHoldName, RoleName, VehicleEntry};
+use crate::model::{AttitudeHoldMode, InitialState, MissionVehicle, Role};
 use std::path::{Path, PathBuf};
 use vehicles::check;
 use vehicles::diag::SourceFile;
@@ -144,6 +145,7 @@ pub(crate) fn vehicles(
         let initial_attitude =
             state::attitude(src, &v.initial_attitude, &format!("{key}.initial_attitude"))?;
         let (file, model) = load_model(src, v, &key)?;
+        let attitude_hold = attitude_hold(src, v, &key, &file, &model)?;
         out.push(MissionVehicle {
             name: names[i].clone(),
             role: match v.role.value {
@@ -154,10 +156,47 @@ pub(crate) fn vehicles(
             model,
             initial_state,
             initial_attitude,
+            attitude_hold,
         });
     }
     reject_cycles(src, list, &out)?;
     Ok(out)
+}
+
+/// `attitude_hold`: allowed only for a vehicle whose file has `[attitude_control]`.
+fn attitude_hold(
+    src: &SourceFile<'_>,
+    entry: &VehicleEntry,
+    key: &str,
+    file: &Path,
+    model: &vehicles::model::VehicleModel,
+) -> Result<Option<AttitudeHoldMode>, MissionError> {
+    let Some(hold) = &entry.attitude_hold else {
+        return Ok(None);
+    };
+    if model.attitude_control.is_none() {
+        return Err(src
+            .at(
+                hold.span.clone(),
+                format!("{key}.attitude_hold"),
+                format!(
+                    "vehicle `{}` has no attitude control to hold an attitude with: {} has no \
+                     [attitude_control]",
+                    entry.name.value,
+                    file.display()
+                ),
+                Some(
+                    "attitude_hold only on a vehicle whose file has [attitude_control] \
+                     (e.g. vehicles/skylab.toml); omit it for no control"
+                        .to_string(),
+                ),
+            )
+            .into());
+    }
+    Ok(Some(match hold.value {
+        AttitudeHoldName::Lvlh => AttitudeHoldMode::Lvlh,
+        AttitudeHoldName::Inertial => AttitudeHoldMode::Inertial,
+    }))
 }
 
 /// Relative states must end at a vehicle with an absolute state.

@@ -22,7 +22,7 @@ mod vehicle_sim;
 pub use contact::{ContactSettings, ContactSummary};
 pub use record::Recorder;
 pub use schedule::{Action, ScheduledEvent};
-pub use vehicle_sim::VehicleSim;
+pub use vehicle_sim::{HoldStats, VehicleSim};
 
 use crate::model::{Mission, Role};
 use crate::summary::{IntegrationSummary, Outcome, Summary, VehicleSummary};
@@ -301,6 +301,14 @@ fn fly(
             }
         }
         t = t_next;
+        for v in vehicles.iter_mut() {
+            if let Some((kind, text)) = v.take_hold_event() {
+                let name = v.name.clone();
+                recorder
+                    .event(t, kind, Some(&name), &text)
+                    .map_err(|e| (t, e.into()))?;
+            }
+        }
         while next_event < events.len() && events[next_event].at == t {
             apply(&events[next_event], vehicles, recorder, t).map_err(|e| (t, e.into()))?;
             next_event += 1;

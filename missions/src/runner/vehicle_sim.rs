@@ -1,15 +1,16 @@
 //! One vehicle in flight: its hardware, packed state, actuators and integrators.
 
 use super::Action;
-use crate::model::{IntegratorChoice, Mission, MissionVehicle, Role};
+use crate::model::{AttitudeHoldMode, IntegratorChoice, Mission, MissionVehicle, Role};
 use sim::SimError;
 use sim::body::{MassProperties, RigidState};
 use sim::dynamics::{Environment, Loads};
 use sim::integrate::{Dop853, Dop853Stats, rk4_integrate};
 use sim::time::SimTime;
+use vehicles::attitude_control::{AttitudeHold, HoldReference, attitude_error_angle, cmg_output};
 use vehicles::dynamics::{
-    IDX_DV_MAG, VehicleOde, VehicleState, gimbals_settled, initial_state, mass_properties,
-    rigid_state, tank_masses, tidy,
+    CoreOde, IDX_DV_MAG, VehicleOde, VehicleState, cmg_momentum, core_state, gimbals_settled,
+    initial_state, mass_properties, rigid_state, tank_masses, tidy,
 };
 use vehicles::model::{MAX_TANKS, VehicleModel};
 use vehicles::propulsion::{Actuators, EngineTiming};
@@ -41,6 +42,32 @@ pub struct VehicleSim<'m> {
     /// Integration arcs flown coasting.
     pub coast_arcs: usize,
     drag_cda_m2: Option<f64>,
+    /// The vehicle's own attitude hold (`attitude_hold` of its mission entry), if any.
+    pub hold: Option<AttitudeHold>,
+    /// What the hold did so far (with `hold`).
+    pub hold_stats: Option<HoldStats>,
+    hold_event: Option<(&'static str, String)>,
+}
+
+/// Figures of a vehicle's own attitude hold, taken at the end of every integration arc (the
+/// executive's events: at least every telemetry sample and flight-software wake-up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldStats {
+    /// The held frame.
+    pub mode: AttitudeHoldMode,
+    /// Largest angle between the body and the held attitude (rad).
+    pub max_error_rad: f64,
+    /// Angle between the body and the held attitude at the last arc end (rad).
+    pub error_rad: f64,
+    /// Largest stored momentum magnitude (N m s).
+    pub peak_momentum_nms: f64,
+    /// First arc end at which the stored momentum was at the capacity and the law's torque
+    /// cut back (s).
+    pub first_saturation_s: Option<f64>,
+    /// Time flown in arcs that began and ended at capacity (s): the time the gyros could not
+    /// load further, to the arcs' resolution.
+    pub saturated_s: f64,
+    saturated_now: bool,
 }
 
 fn dop(choice: &IntegratorChoice) -> Dop853 {
@@ -56,6 +83,18 @@ impl<'m> VehicleSim<'m> {
         let model = &mv.model;
         let y = initial_state(model, rigid);
         let initial_tanks = tank_masses(&y);
+        let hold = match (mv.attitude_hold, model.attitude_control) {
+            (Some(mode), Some(control)) => Some(AttitudeHold::new(
+                control,
+                HoldReference::from_current(
+                    mode == AttitudeHoldMode::Lvlh,
+                    &rigid.q_eci_to_body,
+                    &rigid.r_eci,
+                    &rigid.v_eci,
+                ),
+            )),
+            _ => None,
+        };
         VehicleSim {
             name: mv.name.clone(),
             role: mv.role,
@@ -75,7 +114,83 @@ impl<'m> VehicleSim<'m> {
                 .environment
                 .drag
                 .then_some(model.drag.cd * model.drag.area_m2),
+            hold,
+            hold_event: None,
+            hold_stats: mv
+                .attitude_hold
+                .filter(|_| hold.is_some())
+                .map(|mode| HoldStats {
+                    mode,
+                    max_error_rad: 0.0,
+                    error_rad: 0.0,
+                    peak_momentum_nms: 0.0,
+                    first_saturation_s: None,
+                    saturated_s: 0.0,
+                    saturated_now: false,
+                }),
         }
+    }
+
+    /// Update the hold's figures at the end of an arc `s0` to `s1` (s).
+    fn note_hold(&mut self, s0: f64, s1: f64) {
+        let (Some(hold), Some(st)) = (self.hold.as_mut(), self.hold_stats.as_mut()) else {
+            return;
+        };
+        let s = rigid_state(&self.y);
+        let (q_ref, w_ref) = hold.reference.target(&s.r_eci, &s.v_eci);
+        st.error_rad = attitude_error_angle(&s.q_eci_to_body, &q_ref);
+        st.max_error_rad = st.max_error_rad.max(st.error_rad);
+        let h_body = cmg_momentum(&self.y);
+        let h = h_body.norm();
+        st.peak_momentum_nms = st.peak_momentum_nms.max(h);
+        // Full for the next arc (a mode switch between arcs); saturated: the law's torque is
+        // being cut back now.
+        let law = cmg_output(
+            &hold.control,
+            &mass_properties(self.model, &tank_masses(&self.y)).inertia_body_kg_m2,
+            &s.q_eci_to_body,
+            &s.omega_body,
+            &q_ref,
+            &w_ref,
+            &h_body,
+            false,
+        );
+        let saturated =
+            hold.update_full(&h_body, &law.demand_body_nm) && law.demand_body_nm.dot(&h_body) < 0.0;
+        if saturated != st.saturated_now {
+            self.hold_event = Some(if saturated {
+                (
+                    "cmg_saturated",
+                    format!(
+                        "CMG momentum at its capacity ({h:.0} N m s): no torque that loads the \
+                         gyros; attitude error {:.3} deg",
+                        st.error_rad.to_degrees()
+                    ),
+                )
+            } else {
+                (
+                    "cmg_unsaturated",
+                    format!("CMG momentum below its capacity again ({h:.0} N m s)"),
+                )
+            });
+        }
+        if saturated {
+            st.first_saturation_s.get_or_insert(s1);
+            if st.saturated_now {
+                st.saturated_s += s1 - s0;
+            }
+        }
+        st.saturated_now = saturated;
+    }
+
+    /// The telemetry event (kind, text) of the hold's last change of saturation, once.
+    pub fn take_hold_event(&mut self) -> Option<(&'static str, String)> {
+        self.hold_event.take()
+    }
+
+    /// Stored CMG momentum magnitude now (N m s; zero without a hold).
+    pub fn cmg_momentum_nms(&self) -> f64 {
+        cmg_momentum(&self.y).norm()
     }
 
     /// Rigid-body state now.
@@ -112,6 +227,7 @@ impl<'m> VehicleSim<'m> {
             act: &self.act,
             drag_cd_area_m2: self.drag_cda_m2,
             extra: Loads::default(),
+            hold: self.hold.as_ref(),
         };
         let (choice, integrator) = if powered {
             self.powered_arcs += 1;
@@ -120,13 +236,34 @@ impl<'m> VehicleSim<'m> {
             self.coast_arcs += 1;
             (self.coast_choice, &mut self.coast)
         };
-        let mut y = match choice {
-            IntegratorChoice::Rk4 { step_s } => {
-                let (y, n) = rk4_integrate(&mut ode, s0, &self.y, s1, step_s)?;
-                self.rk4_steps += n;
-                y
+        let mut y = if self.hold.is_some() {
+            match choice {
+                IntegratorChoice::Rk4 { step_s } => {
+                    let (y, n) = rk4_integrate(&mut ode, s0, &self.y, s1, step_s)?;
+                    self.rk4_steps += n;
+                    y
+                }
+                IntegratorChoice::Dop853 { .. } => {
+                    integrator.integrate(&mut ode, s0, &self.y, s1)?
+                }
             }
-            IntegratorChoice::Dop853 { .. } => integrator.integrate(&mut ode, s0, &self.y, s1)?,
+        } else {
+            // No hold: the momentum states never change; integrate the others alone (so the
+            // step control is the one of a vehicle without them, `CoreOde`).
+            let mut core = CoreOde {
+                ode: &mut ode,
+                h_body_nms: cmg_momentum(&self.y),
+            };
+            let y0 = core_state(&self.y);
+            let y1 = match choice {
+                IntegratorChoice::Rk4 { step_s } => {
+                    let (y, n) = rk4_integrate(&mut core, s0, &y0, s1, step_s)?;
+                    self.rk4_steps += n;
+                    y
+                }
+                IntegratorChoice::Dop853 { .. } => integrator.integrate(&mut core, s0, &y0, s1)?,
+            };
+            core.full(&y1)
         };
         tidy(self.model, &mut y);
         if y.iter().any(|v| !v.is_finite()) {
@@ -137,6 +274,7 @@ impl<'m> VehicleSim<'m> {
             });
         }
         self.y = y;
+        self.note_hold(s0, s1);
         Ok(())
     }
 
