@@ -95,6 +95,7 @@ pub fn vehicle_sample(
         dv_sensed_m_s: 0.0,
         altitude_m: sim::frames::altitude_m(&s.r_eci),
         rel_lvlh,
+        attitude_hold: None,
     }
 }
 

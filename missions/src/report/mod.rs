@@ -323,6 +323,7 @@ pub(crate) mod tests_fixture {
             dv_sensed_m_s: dv,
             altitude_m: 4.35e5,
             rel_lvlh: rel,
+            attitude_hold: None,
         }
     }
 

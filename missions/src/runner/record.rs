@@ -4,13 +4,14 @@ use super::VehicleSim;
 use crate::model::{Mission, Role};
 use sim::frames::{Lvlh, altitude_m};
 use sim::telemetry::{
-    EngineSample, Event, FRAME_ECI, LvlhPose, RelativeSample, RunMeta, TankSample, TelemetryError,
-    TelemetryWriter, VehicleSample, lvlh_frame_id,
+    AttitudeHoldSample, EngineSample, Event, FRAME_ECI, LvlhPose, RelativeSample, RunMeta,
+    TankSample, TelemetryError, TelemetryWriter, VehicleSample, lvlh_frame_id,
 };
 use sim::time::SimTime;
 use std::collections::BTreeMap;
 use std::path::Path;
-use vehicles::dynamics::{gimbal_angles, tank_masses};
+use vehicles::attitude_control::attitude_error_angle;
+use vehicles::dynamics::{cmg_momentum, gimbal_angles, tank_masses};
 
 /// Writes a run's telemetry. A disabled recorder ([`Recorder::disabled`], for headless Monte
 /// Carlo runs) writes nothing but keeps the same sample schedule, so a run flies bit-identically
@@ -191,6 +192,16 @@ impl Recorder {
                 .collect(),
             dv_sensed_m_s: v.dv_sensed_m_s(),
             altitude_m: altitude_m(&s.r_eci),
+            attitude_hold: v.hold.as_ref().map(|hold| {
+                let (q_ref, _) = hold.reference.target(&s.r_eci, &s.v_eci);
+                let h = cmg_momentum(&v.y);
+                AttitudeHoldSample {
+                    error_deg: attitude_error_angle(&s.q_eci_to_body, &q_ref).to_degrees(),
+                    momentum_body_nms: h.into(),
+                    momentum_nms: h.norm(),
+                    full: hold.full,
+                }
+            }),
             rel_lvlh: rel.as_ref().map(|(of, r, vel, _)| RelativeSample {
                 of: of.clone(),
                 r_lvlh_m: (*r).into(),

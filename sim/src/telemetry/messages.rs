@@ -53,6 +53,25 @@ pub struct VehicleSample {
     /// Relative motion with respect to a target, in the target's LVLH frame, if any.
     #[serde(default)]
     pub rel_lvlh: Option<RelativeSample>,
+    /// The vehicle's own attitude hold (a target's CMGs), if it flies one; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attitude_hold: Option<AttitudeHoldSample>,
+}
+
+/// State of a vehicle's own attitude hold (control moment gyros).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AttitudeHoldSample {
+    /// Angle between the body and the held attitude (deg).
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub error_deg: f64,
+    /// Stored momentum, body axes (N m s).
+    #[serde(deserialize_with = "f64s_or_nan")]
+    pub momentum_body_nms: [f64; 3],
+    /// Magnitude of the stored momentum (N m s).
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub momentum_nms: f64,
+    /// The gyros are full (no torque that would load them further).
+    pub full: bool,
 }
 
 /// Propellant left in one tank.

@@ -62,8 +62,8 @@ mod tests;
 
 pub use error::TelemetryError;
 pub use messages::{
-    EngineSample, Event, FoxgloveTime, FrameTransformMsg, LogLevel, LogMsg, Quaternion,
-    RelativeSample, TankSample, Vector3, VehicleSample,
+    AttitudeHoldSample, EngineSample, Event, FoxgloveTime, FrameTransformMsg, LogLevel, LogMsg,
+    Quaternion, RelativeSample, TankSample, Vector3, VehicleSample,
 };
 pub use meta::{RUN_META_NAME, RunMeta, TELEMETRY_FORMAT};
 pub use reader::TelemetryReader;

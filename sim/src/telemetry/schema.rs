@@ -170,6 +170,16 @@ pub const VEHICLE_SAMPLE: &str = r#"{
         "range_m": { "type": "number", "description": "Range (m)" },
         "range_rate_m_s": { "type": "number", "description": "Range rate (m/s)" }
       }
+    },
+    "attitude_hold": {
+      "type": "object",
+      "description": "The vehicle's own attitude hold (CMGs); absent without one",
+      "properties": {
+        "error_deg": { "type": "number", "description": "Error from the held attitude (deg)" },
+        "momentum_body_nms": { "type": "array", "items": { "type": "number" }, "description": "Stored CMG momentum, body axes (N m s)" },
+        "momentum_nms": { "type": "number", "description": "Stored CMG momentum magnitude (N m s)" },
+        "full": { "type": "boolean", "description": "CMGs full: no torque that loads them" }
+      }
     }
   }
 }"#;

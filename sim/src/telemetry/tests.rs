@@ -81,6 +81,12 @@ fn sample(vehicle: &str, met_s: f64, with_rel: bool) -> VehicleSample {
             range_m: 2_002.5,
             range_rate_m_s: -1.0,
         }),
+        attitude_hold: Some(AttitudeHoldSample {
+            error_deg: 0.04,
+            momentum_body_nms: [0.0, -2_000.0, 1.5],
+            momentum_nms: 2_000.0,
+            full: false,
+        }),
     }
 }
 
@@ -495,6 +501,13 @@ fn schemas_are_json_and_match_the_messages() {
             "/properties/propellant_kg/items/properties"
         ),
         message_keys(&s, "/propellant_kg/0")
+    );
+    assert_eq!(
+        schema_keys(
+            schema::VEHICLE_SAMPLE,
+            "/properties/attitude_hold/properties"
+        ),
+        message_keys(&s, "/attitude_hold")
     );
     let e = event(1.0, "phase", None, "x");
     assert_eq!(
