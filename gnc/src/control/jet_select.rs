@@ -273,13 +273,9 @@ impl JetSelector {
                     a(0).min(a(1))
                 }
             });
-            for (k, sets) in translation[g].iter_mut().enumerate() {
-                for (si, s) in [(0usize, -1.0f64), (1, 1.0)] {
-                    sets[si] = Self::best_translation(
-                        &members, &torque, &force, &i_inv, mass_kg, k, s, &authority, cfg,
-                    );
-                }
-            }
+            translation[g] = Self::best_translations(
+                &members, &torque, &force, &i_inv, mass_kg, &authority, cfg,
+            );
         }
         Ok(Self {
             rotation,
@@ -348,27 +344,29 @@ impl JetSelector {
         best.map(|b| b.3).unwrap_or_default()
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn best_translation(
+    /// The best translation set of each body axis and sense (`[axis][sense]`, sense 0
+    /// negative). One pass over the subsets serves all six: each subset's weightings are
+    /// computed once and offered to every axis and sense in the same order as a pass per
+    /// axis would, so the choice is the same.
+    fn best_translations(
         members: &[usize],
         torque: &[Vector3<f64>],
         force: &[Vector3<f64>],
         i_inv: &Matrix3<f64>,
         mass: f64,
-        k: usize,
-        s: f64,
         authority: &Vector3<f64>,
         cfg: &JetSelectConfig,
-    ) -> JetSet {
-        let mut best: Option<(f64, f64, JetSet)> = None;
+    ) -> [[JetSet; 2]; 3] {
+        // Per axis and sense: (coupling, on-axis acceleration, subset, weights, effect).
+        type Best = Option<(f64, f64, Vec<usize>, Vec<f64>, Vector3<f64>, Vector3<f64>)>;
+        let mut best: [[Best; 2]; 3] = Default::default();
         for_each_subset(members, cfg.translation_jets.max(1), &mut |set| {
+            // A sense whose all-full weighting fails its tests skips the subset's other
+            // weightings (as the per-axis search did).
+            let mut skip = [[false; 2]; 3];
             for (weights, alpha, acc) in Self::weightings(set, torque, force, i_inv, mass) {
-                let on = s * acc[k];
-                if on <= 0.0 || off_axis_norm(&acc, k) > cfg.max_cross_coupling * on {
-                    return;
-                }
-                // Torque in units of each axis's rotation authority (an axis without authority
-                // counts in absolute terms, heavily).
+                // Torque in units of each axis's rotation authority (an axis without
+                // authority counts in absolute terms, heavily).
                 let share = (0..3)
                     .map(|j| {
                         if authority[j] > 0.0 {
@@ -378,29 +376,43 @@ impl JetSelector {
                         }
                     })
                     .fold(0.0, f64::max);
-                let coupling = share / on;
-                let better = match &best {
-                    None => true,
-                    Some((b_c, b_on, _)) => {
-                        coupling < b_c * 0.99 - 1e-15
-                            || (coupling <= b_c * 1.01 + 1e-15 && on > *b_on)
+                for k in 0..3 {
+                    for (si, s) in [(0usize, -1.0f64), (1, 1.0)] {
+                        if skip[k][si] {
+                            continue;
+                        }
+                        let on = s * acc[k];
+                        if on <= 0.0 || off_axis_norm(&acc, k) > cfg.max_cross_coupling * on {
+                            skip[k][si] = true;
+                            continue;
+                        }
+                        let coupling = share / on;
+                        let better = match &best[k][si] {
+                            None => true,
+                            Some((b_c, b_on, ..)) => {
+                                coupling < b_c * 0.99 - 1e-15
+                                    || (coupling <= b_c * 1.01 + 1e-15 && on > *b_on)
+                            }
+                        };
+                        if better {
+                            best[k][si] =
+                                Some((coupling, on, set.to_vec(), weights.clone(), alpha, acc));
+                        }
                     }
-                };
-                if better {
-                    best = Some((
-                        coupling,
-                        on,
-                        JetSet {
-                            jets: set.to_vec(),
-                            weights,
-                            angular_accel: alpha,
-                            linear_accel: acc,
-                        },
-                    ));
                 }
             }
         });
-        best.map(|b| b.2).unwrap_or_default()
+        best.map(|axis| {
+            axis.map(|b| {
+                b.map(|(_, _, jets, weights, alpha, acc)| JetSet {
+                    jets,
+                    weights,
+                    angular_accel: alpha,
+                    linear_accel: acc,
+                })
+                .unwrap_or_default()
+            })
+        })
     }
 
     /// The weightings of a translation subset \[RECON]: all jets at full on-time, and each
