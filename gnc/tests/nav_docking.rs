@@ -5,7 +5,7 @@
 use gnc::io::{DockingSensorFrame, DockingSensorMount, SensorStatus, SourceSighting};
 use gnc::nav::RejectReason;
 use gnc::nav::docking::layout::source_positions_target;
-use gnc::nav::docking::{DockingNav, DockingNavConfig};
+use gnc::nav::docking::{DockingNav, DockingNavConfig, PosePrior};
 use gnc::nav::iru::frames::{r1, r2, r3};
 use gnc::rng::SplitMix64;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -219,47 +219,59 @@ fn val_nav_docking_identifies_with_a_spurious_detection() {
 fn val_nav_docking_three_sources() {
     // Source 4 out of the field of view: the (1, 2, 3) triangle with p = 2 (the seed's
     // indicator). Unlabelled images of three sources can have several admissible P3P
-    // solutions: report how often the first frame is ambiguous, and check that a frame
-    // following a four-source solution (tracking) is always resolved.
+    // solutions. Cold start (no prior): an ambiguous frame is rejected, and a frame that is
+    // solved is solved correctly. With a prior (what the docking filter predicts after
+    // four-source frames: 5 cm, 0.5 deg off the truth), every frame is resolved correctly.
     let mnt = mount();
     let cfg = DockingNavConfig {
         source_set: gnc::nav::docking::SourceSet::P2,
         ..config()
     };
     let mut g = SplitMix64::new(31);
-    let (mut ok_cold, mut amb, mut ok_track) = (0, 0, 0);
+    let (mut ok_cold, mut wrong_cold, mut amb, mut ok_track) = (0, 0, 0, 0);
     let n = 200;
     for k in 0..n {
         let range = g.uniform_in(2.0, 10.0);
         let (t, m) = pose(&mut g, range);
         let mut nav = DockingNav::new(cfg);
         let (f, _) = frame(k as f64, &t, &m, &mnt, 0.0, &mut g, &[0, 1, 2]);
-        if let Ok(sol) = nav.update(&f, &mnt) {
-            amb += usize::from(sol.ambiguous);
-            if (sol.r_hatch_body_m - hatch_truth(&cfg, &t, &m)).norm() < 1e-5 {
-                ok_cold += 1;
+        match nav.update(&f, &mnt) {
+            Ok(sol) => {
+                if (sol.r_hatch_body_m - hatch_truth(&cfg, &t, &m)).norm() < 1e-5 {
+                    ok_cold += 1;
+                } else {
+                    wrong_cold += 1;
+                }
             }
+            Err(RejectReason::Geometry) => amb += usize::from(nav.ambiguous_rejected == 1),
+            Err(r) => panic!("{r:?}"),
         }
-        // tracking: a four-source frame 0.5 s earlier, then the three-source frame
+        // tracking: a prior near the truth, then the three-source frame
         let mut nav = DockingNav::new(DockingNavConfig {
             source_set: gnc::nav::docking::SourceSet::Auto,
             ..cfg
         });
-        let t0 = t + Vector3::new(0.05, 0.0, 0.0);
-        let (f4, _) = frame(0.0, &t0, &m, &mnt, 0.0, &mut g, &[0, 1, 2, 3]);
-        nav.update(&f4, &mnt).unwrap();
+        let off = r3(0.005) * r1(-0.005);
+        let prior = PosePrior {
+            r_hatch_body_m: hatch_truth(&cfg, &t, &m) + Vector3::new(0.03, -0.03, 0.03),
+            m_body_to_target: m * off,
+            sigma_position_m: 0.05,
+            sigma_attitude_rad: 0.5f64.to_radians(),
+        };
         let (f3, _) = frame(0.5, &t, &m, &mnt, 0.0, &mut g, &[0, 1, 2]);
-        if let Ok(sol) = nav.update(&f3, &mnt)
+        if let Ok(sol) = nav.update_with_prior(&f3, &mnt, Some(&prior))
             && (sol.r_hatch_body_m - hatch_truth(&cfg, &t, &m)).norm() < 1e-5
         {
             ok_track += 1;
         }
     }
     println!(
-        "docking nav with sources 1, 2, 3 only: cold start {ok_cold}/{n} correct ({amb} ambiguous); after a 4-source frame {ok_track}/{n}"
+        "docking nav with sources 1, 2, 3 only: cold start {ok_cold}/{n} correct, {amb} rejected as ambiguous, {wrong_cold} wrong; with a prior {ok_track}/{n}"
     );
+    assert_eq!(wrong_cold, 0);
     assert_eq!(ok_track, n);
-    assert!(ok_cold as f64 >= 0.8 * n as f64);
+    assert_eq!(ok_cold + amb, n);
+    assert!(amb > 0, "the sample has ambiguous frames");
 }
 
 #[test]

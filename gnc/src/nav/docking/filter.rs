@@ -129,8 +129,31 @@ pub struct DockingEstimate {
     /// Estimated inertial rate of the target frame, chaser body axes, rad/s (the body rate
     /// at which the chaser holds its attitude relative to the target).
     pub omega_target_body_radps: Vector3<f64>,
+    /// 1-sigma of the relative attitude M per axis, rad (the blend's variance).
+    pub sigma_attitude_rad: f64,
     /// This cycle's solution passed the innovation gate and was incorporated.
     pub measurement_accepted: bool,
+}
+
+impl DockingEstimate {
+    /// This estimate as the prior docking navigation resolves ambiguous three-source
+    /// solutions with ([`super::DockingNav::update_with_prior`]) \[RECON\]: the predicted
+    /// `r_S` and M; the position 1-sigma is the largest per-axis c.g. sigma combined with the
+    /// attitude sigma times the range (`r_S = -M^T c - l`: an attitude error turns `c`),
+    /// floored at `min_sigma_m`; the attitude 1-sigma is the blend's, floored at
+    /// `min_sigma_rad`.
+    #[must_use]
+    pub fn pose_prior(&self, min_sigma_m: f64, min_sigma_rad: f64) -> super::PosePrior {
+        let sig_c = self.sigma_r_t_m.max();
+        let sig_a = self.sigma_attitude_rad.max(min_sigma_rad);
+        let sig_p = (sig_c * sig_c + (sig_a * self.r_cg_t_m.norm()).powi(2)).sqrt();
+        super::PosePrior {
+            r_hatch_body_m: self.r_hatch_body_m,
+            m_body_to_target: self.m_body_to_target,
+            sigma_position_m: sig_p.max(min_sigma_m),
+            sigma_attitude_rad: sig_a,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -180,6 +203,12 @@ impl DockingFilter {
         Ok(Self { cfg, s: None })
     }
 
+    /// The configuration.
+    #[must_use]
+    pub fn config(&self) -> &DockingFilterConfig {
+        &self.cfg
+    }
+
     /// Whether the filter has been initialised by a solution.
     #[must_use]
     pub fn initialized(&self) -> bool {
@@ -208,46 +237,7 @@ impl DockingFilter {
         check_finite_vec(ROUTINE, "lever_body_m", lever_body_m)?;
         let cfg = self.cfg;
         let mut s = match self.s {
-            Some(s) => {
-                let dt = t_s - s.t_s;
-                if dt < 0.0 {
-                    return Err(GncError::InvalidInput {
-                        routine: ROUTINE,
-                        name: "t_s",
-                        value: t_s,
-                        reason: "time went backwards",
-                    });
-                }
-                let mut s = s;
-                // Attitude: the body turns by (w - b) dt relative to T.
-                let m = s.m * Rotation3::new((omega_body_radps - s.b_body) * dt).into_inner();
-                // c.g.: the sensed velocity change (taken at mid-cycle) and the apparent
-                // accelerations of the rotating target frame (rate W = M b in T).
-                let dv_t = s.m * dv_body_mps;
-                let w_t = s.m * s.b_body;
-                let v0 = s.x.fixed_rows::<3>(3).into_owned();
-                let r0 = s.x.fixed_rows::<3>(0).into_owned();
-                let a_app = -2.0 * w_t.cross(&v0) - w_t.cross(&w_t.cross(&r0));
-                let r = r0 + (v0 + 0.5 * dv_t) * dt + 0.5 * a_app * dt * dt;
-                let v = v0 + dv_t + a_app * dt;
-                let sig_a = cfg.accel_floor_mps2 + cfg.accel_per_speed_ps * v.norm();
-                let q = sig_a * sig_a * cfg.accel_correlation_s;
-                let mut f = Matrix6::identity();
-                f.fixed_view_mut::<3, 3>(0, 3).fill_diagonal(dt);
-                let mut qm = Matrix6::zeros();
-                qm.fixed_view_mut::<3, 3>(0, 0)
-                    .fill_diagonal(q * dt.powi(3) / 3.0);
-                qm.fixed_view_mut::<3, 3>(0, 3)
-                    .fill_diagonal(q * dt * dt / 2.0);
-                qm.fixed_view_mut::<3, 3>(3, 0)
-                    .fill_diagonal(q * dt * dt / 2.0);
-                qm.fixed_view_mut::<3, 3>(3, 3).fill_diagonal(q * dt);
-                s.p = f * s.p * f.transpose() + qm;
-                s.x = Vector6::new(r.x, r.y, r.z, v.x, v.y, v.z);
-                s.m = orthonormalize(&m);
-                s.t_s = t_s;
-                s
-            }
+            Some(s) => Self::propagate(&cfg, s, t_s, omega_body_radps, dv_body_mps)?,
             None => {
                 let Some(sol) = solution else {
                     return Ok(None);
@@ -335,6 +325,81 @@ impl DockingFilter {
         Ok(Some(e))
     }
 
+    /// Propagate `s` to `t_s` with the gyro rate and the sensed velocity change (no
+    /// measurement).
+    fn propagate(
+        cfg: &DockingFilterConfig,
+        s: State,
+        t_s: f64,
+        omega_body_radps: &Vector3<f64>,
+        dv_body_mps: &Vector3<f64>,
+    ) -> Result<State, GncError> {
+        let dt = t_s - s.t_s;
+        if dt < 0.0 {
+            return Err(GncError::InvalidInput {
+                routine: ROUTINE,
+                name: "t_s",
+                value: t_s,
+                reason: "time went backwards",
+            });
+        }
+        let mut s = s;
+        // Attitude: the body turns by (w - b) dt relative to T.
+        let m = s.m * Rotation3::new((omega_body_radps - s.b_body) * dt).into_inner();
+        // c.g.: the sensed velocity change (taken at mid-cycle) and the apparent
+        // accelerations of the rotating target frame (rate W = M b in T).
+        let dv_t = s.m * dv_body_mps;
+        let w_t = s.m * s.b_body;
+        let v0 = s.x.fixed_rows::<3>(3).into_owned();
+        let r0 = s.x.fixed_rows::<3>(0).into_owned();
+        let a_app = -2.0 * w_t.cross(&v0) - w_t.cross(&w_t.cross(&r0));
+        let r = r0 + (v0 + 0.5 * dv_t) * dt + 0.5 * a_app * dt * dt;
+        let v = v0 + dv_t + a_app * dt;
+        let sig_a = cfg.accel_floor_mps2 + cfg.accel_per_speed_ps * v.norm();
+        let q = sig_a * sig_a * cfg.accel_correlation_s;
+        let mut f = Matrix6::identity();
+        f.fixed_view_mut::<3, 3>(0, 3).fill_diagonal(dt);
+        let mut qm = Matrix6::zeros();
+        qm.fixed_view_mut::<3, 3>(0, 0)
+            .fill_diagonal(q * dt.powi(3) / 3.0);
+        qm.fixed_view_mut::<3, 3>(0, 3)
+            .fill_diagonal(q * dt * dt / 2.0);
+        qm.fixed_view_mut::<3, 3>(3, 0)
+            .fill_diagonal(q * dt * dt / 2.0);
+        qm.fixed_view_mut::<3, 3>(3, 3).fill_diagonal(q * dt);
+        s.p = f * s.p * f.transpose() + qm;
+        s.x = Vector6::new(r.x, r.y, r.z, v.x, v.y, v.z);
+        s.m = orthonormalize(&m);
+        s.t_s = t_s;
+        Ok(s)
+    }
+
+    /// The estimate predicted to `t_s` (gyro rate, sensed velocity change since the last
+    /// cycle and lever as for [`Self::step`]) without changing the filter: what docking
+    /// navigation is given to choose among ambiguous three-source solutions
+    /// ([`super::DockingNav::update_with_prior`], [`DockingEstimate::pose_prior`]).
+    /// `None` before the first solution.
+    ///
+    /// # Errors
+    /// As [`Self::step`] (non-finite input, time going backwards).
+    pub fn predict(
+        &self,
+        t_s: f64,
+        omega_body_radps: &Vector3<f64>,
+        dv_body_mps: &Vector3<f64>,
+        lever_body_m: &Vector3<f64>,
+    ) -> Result<Option<DockingEstimate>, GncError> {
+        check_finite(ROUTINE, &[("t_s", t_s)])?;
+        check_finite_vec(ROUTINE, "omega_body_radps", omega_body_radps)?;
+        check_finite_vec(ROUTINE, "dv_body_mps", dv_body_mps)?;
+        check_finite_vec(ROUTINE, "lever_body_m", lever_body_m)?;
+        let Some(s) = self.s else {
+            return Ok(None);
+        };
+        let s = Self::propagate(&self.cfg, s, t_s, omega_body_radps, dv_body_mps)?;
+        Ok(Some(Self::estimate(&s, omega_body_radps, lever_body_m)))
+    }
+
     fn estimate(s: &State, w: &Vector3<f64>, lever: &Vector3<f64>) -> DockingEstimate {
         let c = s.x.fixed_rows::<3>(0).into_owned();
         let v = s.x.fixed_rows::<3>(3).into_owned();
@@ -354,6 +419,7 @@ impl DockingFilter {
             sigma_r_t_m: Vector3::from_fn(|i, _| s.p[(i, i)].sqrt()),
             sigma_v_t_mps: Vector3::from_fn(|i, _| s.p[(i + 3, i + 3)].sqrt()),
             omega_target_body_radps: s.b_body,
+            sigma_attitude_rad: s.att_var_rad2.max(0.0).sqrt(),
             measurement_accepted: false,
         }
     }
@@ -412,6 +478,27 @@ mod tests {
             e.sigma_v_t_mps
         );
         assert!(dv < 0.01, "{dv}");
+    }
+
+    #[test]
+    fn predict_is_the_propagation_and_leaves_the_filter_unchanged() {
+        let mut f = DockingFilter::try_new(DockingFilterConfig::default()).unwrap();
+        let z = Vector3::zeros();
+        let lever = Vector3::new(0.0, 0.0, -3.0);
+        assert!(f.predict(1.0, &z, &z, &lever).unwrap().is_none());
+        let sol = solution(1.0, Vector3::new(0.5, 0.2, 30.0), Matrix3::identity(), 0.1);
+        f.step(1.0, &z, &z, &lever, Some(&sol)).unwrap();
+        let w = Vector3::new(0.0, 1e-3, 0.0);
+        let dv = Vector3::new(1e-3, 0.0, 0.0);
+        let before = f.clone();
+        let p = f.predict(1.2, &w, &dv, &lever).unwrap().unwrap();
+        assert_eq!(f, before);
+        let s = f.step(1.2, &w, &dv, &lever, None).unwrap().unwrap();
+        assert_eq!(p, s);
+        let prior = p.pose_prior(1e-3, 1e-4);
+        assert_eq!(prior.r_hatch_body_m, p.r_hatch_body_m);
+        assert!(prior.sigma_position_m >= p.sigma_r_t_m.max());
+        assert!(prior.sigma_attitude_rad >= 1e-4);
     }
 
     #[test]

@@ -68,6 +68,14 @@ pub struct DockingNavConfig {
     /// pose covariance of the solution (recommended 2e-4 rad [ASSUMED], a CCD docking
     /// sensor of ~0.01 deg).
     pub sigma_angle_rad: f64,
+    /// \[RECON\] Gate of the three-source ambiguity test, a chi-square value on the six
+    /// pose errors (position m, attitude rad) normalised by their variances (recommended
+    /// 22.46, the 0.999 quantile for 6 degrees of freedom). Two admissible three-source
+    /// solutions closer than this (under the sum of their covariances) are the same
+    /// solution within noise; farther apart, the frame is ambiguous and a solution is
+    /// given only when exactly one lies within this of the prior
+    /// ([`DockingNav::update_with_prior`]).
+    pub ambiguity_gate: f64,
 }
 
 impl Default for DockingNavConfig {
@@ -84,8 +92,23 @@ impl Default for DockingNavConfig {
             collinearity_tol: 0.05,
             refine: true,
             sigma_angle_rad: 2e-4,
+            ambiguity_gate: 22.46,
         }
     }
+}
+
+/// \[RECON\] A predicted pose for [`DockingNav::update_with_prior`] (normally the docking
+/// filter's prediction to the frame time, [`filter::DockingEstimate::pose_prior`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PosePrior {
+    /// Predicted `r_S`: target hatch relative to the shuttle hatch, body axes, m.
+    pub r_hatch_body_m: Vector3<f64>,
+    /// Predicted M: body to target axes.
+    pub m_body_to_target: Matrix3<f64>,
+    /// 1-sigma of `r_hatch_body_m` per axis, m (positive).
+    pub sigma_position_m: f64,
+    /// 1-sigma of the attitude per axis, rad (positive).
+    pub sigma_attitude_rad: f64,
 }
 
 /// One docking-navigation solution (9.10.1 outputs [DOC]).
@@ -120,8 +143,9 @@ pub struct DockingSolution {
     /// axes) from the least-squares fit, scaled by `sigma_angle_rad^2` (refined solutions
     /// only).
     pub covariance_pose: Option<SMatrix<f64, 6, 6>>,
-    /// More than one admissible solution existed (three-source case); the one nearest the
-    /// previous solution (or, without one, nearest the operating-cone axis) was taken.
+    /// More than one admissible solution, distinct beyond noise, existed (three-source
+    /// case) and the prior resolved it: exactly one lay within the ambiguity gate of it
+    /// ([`DockingNav::update_with_prior`]).
     pub ambiguous: bool,
 }
 
@@ -131,9 +155,12 @@ pub struct DockingNav {
     /// Configuration.
     pub config: DockingNavConfig,
     history: VecDeque<(f64, Vector3<f64>, Vector3<f64>)>,
-    last_pose: Option<(Vector3<f64>, Matrix3<f64>)>,
     /// Frames solved (accepted) and rejected by reason.
     pub counters: MarkCounters,
+    /// Of the `Geometry` rejections, the ambiguous three-source frames: two or more
+    /// admissible solutions distinct beyond noise that no prior (or not exactly one within
+    /// the gate of the prior) resolved.
+    pub ambiguous_rejected: u64,
     layout: [Vector3<f64>; 4],
 }
 
@@ -144,6 +171,59 @@ struct Candidate {
     err: f64,
     cone: f64,
     info: Option<SMatrix<f64, 6, 6>>,
+    /// Per-axis (position, attitude) variances, see [`Candidate::vars`].
+    vars: (f64, f64),
+}
+
+/// What the solver found.
+enum Solved {
+    /// One solution (the flag: an ambiguity the prior resolved).
+    One(Box<Candidate>, [usize; 4], bool),
+    /// No admissible solution.
+    None,
+    /// Several admissible solutions distinct beyond noise, not resolved.
+    Ambiguous,
+}
+
+/// Fallback variances of a candidate without a covariance (unrefined): none, so that it
+/// merges only with a numerically identical one.
+const NO_COVARIANCE_VAR: (f64, f64) = (1e-12, 1e-12);
+
+impl Candidate {
+    /// Mean per-axis variances of the position of source 1 (m^2) and of the attitude
+    /// (rad^2): the fit's covariance (`info` times `sigma_angle_rad^2`), or
+    /// [`NO_COVARIANCE_VAR`] without one.
+    fn vars(&self) -> (f64, f64) {
+        self.vars
+    }
+}
+
+/// Mean per-axis (position, attitude) variances of a normal-matrix inverse scaled by the
+/// angular variance `sigma2`.
+fn info_vars(info: &Option<SMatrix<f64, 6, 6>>, sigma2: f64) -> (f64, f64) {
+    match info {
+        Some(i) => {
+            let v_t = i.fixed_view::<3, 3>(0, 0).trace() / 3.0 * sigma2;
+            let v_a = i.fixed_view::<3, 3>(3, 3).trace() / 3.0 * sigma2;
+            if v_t.is_finite() && v_a.is_finite() && v_t >= 0.0 && v_a >= 0.0 {
+                (v_t.max(NO_COVARIANCE_VAR.0), v_a.max(NO_COVARIANCE_VAR.1))
+            } else {
+                NO_COVARIANCE_VAR
+            }
+        }
+        None => NO_COVARIANCE_VAR,
+    }
+}
+
+/// Normalised squared difference between candidate `c` and the pose (`t`, `m`) whose
+/// per-axis variances are `vars` (position m^2, attitude rad^2): the position difference
+/// over the sum of the position variances plus the attitude difference (rotation angle)
+/// over the sum of the attitude variances.
+fn pose_distance2(c: &Candidate, t: Vector3<f64>, m: &Matrix3<f64>, vars: (f64, f64)) -> f64 {
+    let (cv_t, cv_a) = c.vars();
+    let dt2 = (c.t - t).norm_squared();
+    let dphi = Rotation3::from_matrix_unchecked(m.transpose() * c.m).angle();
+    dt2 / (cv_t + vars.0).max(1e-300) + dphi * dphi / (cv_a + vars.1).max(1e-300)
 }
 
 const ROUTINE: &str = "nav::docking";
@@ -153,7 +233,8 @@ const AXIS_NORM_TOL: f64 = 1e-6;
 
 impl DockingNavConfig {
     /// Checks the values the solution depends on: `rho_m`, `tol_m` and `max_cone_rad`
-    /// positive and finite (the cone at most pi), `sigma_angle_rad` not negative, and
+    /// positive and finite (the cone at most pi), `sigma_angle_rad` not negative,
+    /// `ambiguity_gate` positive and finite, and
     /// `docking_axis_body` a unit vector (norm within 1e-6 of 1; its norm is reported).
     ///
     /// # Errors
@@ -184,6 +265,13 @@ impl DockingNavConfig {
                 "sigma_angle_rad",
                 self.sigma_angle_rad,
                 "must be >= 0 and finite",
+            );
+        }
+        if !(self.ambiguity_gate.is_finite() && self.ambiguity_gate > 0.0) {
+            return bad(
+                "ambiguity_gate",
+                self.ambiguity_gate,
+                "must be positive and finite",
             );
         }
         let n = self.docking_axis_body.norm();
@@ -217,15 +305,14 @@ impl DockingNav {
             layout: source_positions_target(config.rho_m),
             config,
             history: VecDeque::new(),
-            last_pose: None,
             counters: MarkCounters::default(),
+            ambiguous_rejected: 0,
         }
     }
 
     /// Forget the rate history (after a gap or when docking navigation restarts).
     pub fn reset_rates(&mut self) {
         self.history.clear();
-        self.last_pose = None;
     }
 
     /// Angle between the docking axis and the target's X_T for `m` (body to target).
@@ -243,16 +330,46 @@ impl DockingNav {
         Err(r)
     }
 
-    /// Solve one frame: identification, ranges, attitude, hatch vector and rates.
+    /// Solve one frame without a prior: identification, ranges, attitude, hatch vector and
+    /// rates; an ambiguous three-source frame is rejected (see
+    /// [`Self::update_with_prior`]).
     ///
     /// # Errors
-    /// The [`RejectReason`] (counted): invalid status, non-finite or out-of-range angles,
-    /// fewer than 3 sightings (`Missing`), no identification or no admissible solution
-    /// (`Geometry`).
+    /// As [`Self::update_with_prior`].
     pub fn update(
         &mut self,
         frame: &DockingSensorFrame,
         mount: &DockingSensorMount,
+    ) -> Result<DockingSolution, RejectReason> {
+        self.update_with_prior(frame, mount, None)
+    }
+
+    /// Solve one frame: identification, ranges, attitude, hatch vector and rates.
+    ///
+    /// Four (or more) sightings: the geometric identification (module [`ident`]) and the
+    /// over-determined four-source solution, which is unique. Three sightings \[RECON\]
+    /// (issue 4 point 4; close in, source 4 leaves the field of view): every assignment of
+    /// the images to the roles (1, 3, p), p = 2 or 4, and every root of the range triangle
+    /// is solved and refined; the admissible ones (ranges ordered, inside the operating
+    /// cone) are merged where two agree within noise (normalised squared difference under
+    /// the sum of their covariances within `ambiguity_gate`). One distinct solution is
+    /// given. Several are an ambiguity: with a `prior` (the docking filter's prediction),
+    /// the solution is given when exactly one of them lies within `ambiguity_gate` of the
+    /// prior (position difference over the prior's and the solution's position variances
+    /// plus attitude difference over theirs; `ambiguous` is then set) -- this is the
+    /// source identification by prediction; otherwise, and always without a prior, the
+    /// frame is rejected (`Geometry`, counted in [`Self::ambiguous_rejected`]) and nothing
+    /// reaches the filter.
+    ///
+    /// # Errors
+    /// The [`RejectReason`] (counted): invalid status, non-finite or out-of-range angles,
+    /// fewer than 3 sightings (`Missing`), no identification, no admissible solution or an
+    /// unresolved ambiguity (`Geometry`).
+    pub fn update_with_prior(
+        &mut self,
+        frame: &DockingSensorFrame,
+        mount: &DockingSensorMount,
+        prior: Option<&PosePrior>,
     ) -> Result<DockingSolution, RejectReason> {
         if !frame.status.is_valid() {
             return self.reject(RejectReason::SensorInvalid);
@@ -280,12 +397,28 @@ impl DockingNav {
         if los.len() < 3 {
             return self.reject(RejectReason::Missing);
         }
-        let Some((cand, ident, ambiguous)) = self.solve(&los) else {
-            return self.reject(RejectReason::Geometry);
+        let cfg = self.config;
+        // The prior in the solver's terms: source 1 relative to the sensor, body axes
+        // (r_S = t + sensor - hatch + M^T z_T), with the position variance.
+        let prior_t = prior.map(|p| {
+            let t = p.r_hatch_body_m - mount.position_body_m + cfg.hatch_body_m
+                - p.m_body_to_target.transpose() * cfg.z_t_m;
+            (
+                t,
+                p.m_body_to_target,
+                p.sigma_position_m.powi(2),
+                p.sigma_attitude_rad.powi(2),
+            )
+        });
+        let (cand, ident, ambiguous) = match self.solve(&los, prior_t) {
+            Solved::One(c, id, amb) => (*c, id, amb),
+            Solved::None => return self.reject(RejectReason::Geometry),
+            Solved::Ambiguous => {
+                self.ambiguous_rejected += 1;
+                return self.reject(RejectReason::Geometry);
+            }
         };
         self.counters.accepted += 1;
-        self.last_pose = Some((cand.t, cand.m));
-        let cfg = self.config;
         let r1_body = cand.t + mount.position_body_m;
         let r_hatch = r1_body - cfg.hatch_body_m + cand.m.transpose() * cfg.z_t_m;
         let gamma = rotation_angles(&cand.m);
@@ -356,6 +489,7 @@ impl DockingNav {
                 err: 0.0,
                 cone,
                 info: None,
+                vars: NO_COVARIANCE_VAR,
             });
         }
         out
@@ -388,7 +522,11 @@ impl DockingNav {
         self.ordered(c) && c.cone > self.config.max_cone_rad && c.err <= tol
     }
 
-    fn solve(&self, los: &[Vector3<f64>]) -> Option<(Candidate, [usize; 4], bool)> {
+    fn solve(
+        &self,
+        los: &[Vector3<f64>],
+        prior: Option<(Vector3<f64>, Matrix3<f64>, f64, f64)>,
+    ) -> Solved {
         let n = los.len();
         let mut best: Option<(Candidate, [usize; 4], bool)> = None;
         let mut off_cone = false;
@@ -426,15 +564,16 @@ impl DockingNav {
                     }
                 }
             }
-            if best.is_some() {
-                return best;
+            if let Some((c, id, amb)) = best {
+                return Solved::One(Box::new(c), id, amb);
             }
             if n > 4 || off_cone {
-                return None;
+                return Solved::None;
             }
         }
-        // three sightings (or four without a fitting identification): try every role assignment
-        // to (1, 3, p) and both p, keep the admissible solutions.
+        // Three sightings (or four without a fitting identification): every role
+        // assignment to (1, 3, p), both p, every root; keep the admissible solutions,
+        // refined over the sources they use (so that each has its covariance).
         let mut admissible: Vec<(Candidate, [usize; 4])> = Vec::new();
         let trip: Vec<[usize; 3]> = perms3(n);
         for [i1, i3, ip] in trip {
@@ -446,43 +585,76 @@ impl DockingNav {
                     continue;
                 }
                 for c in self.triangle(los, i1, i3, ip, p) {
+                    let mut order = [usize::MAX; 4];
+                    order[0] = i1;
+                    order[2] = i3;
+                    order[p] = ip;
+                    let c = self.refined(los, &order, c);
                     if self.admissible(&c) {
-                        let mut order = [usize::MAX; 4];
-                        order[0] = i1;
-                        order[2] = i3;
-                        order[p] = ip;
                         admissible.push((c, order));
                     }
                 }
             }
         }
-        let amb = admissible.len() > 1;
-        // [RECON] disambiguation: nearest the previous pose when there is one (the pattern
-        // moves little between cycles), otherwise nearest the cone axis.
-        let key = |c: &Candidate| match self.last_pose {
-            Some((t, m)) => (c.t - t).norm() / t.norm().max(1e-3) + (c.m - m).norm(),
-            None => c.cone,
-        };
-        admissible
-            .into_iter()
-            .min_by(|a, b| key(&a.0).total_cmp(&key(&b.0)))
-            .map(|(mut c, order)| {
-                if self.config.refine {
-                    let (l, p): (Vec<_>, Vec<_>) = order
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, i)| **i != usize::MAX)
-                        .map(|(k, &i)| (los[i], self.layout[k]))
-                        .unzip();
-                    let (t, m, rms, info) = refine_pose(&l, &p, c.t, c.m);
-                    c.t = t;
-                    c.m = m;
-                    c.err = rms;
-                    c.info = info;
-                    c.cone = self.cone_angle(&m);
+        // Merge the solutions that agree within noise (keep the better fit).
+        admissible.sort_by(|a, b| a.0.err.total_cmp(&b.0.err));
+        let gate = self.config.ambiguity_gate;
+        let mut distinct: Vec<(Candidate, [usize; 4])> = Vec::new();
+        for (c, order) in admissible {
+            if !distinct
+                .iter()
+                .any(|(d, _)| pose_distance2(&c, d.t, &d.m, d.vars()) <= gate)
+            {
+                distinct.push((c, order));
+            }
+        }
+        match distinct.len() {
+            0 => Solved::None,
+            1 => {
+                let (c, order) = distinct.swap_remove(0);
+                Solved::One(Box::new(c), order, false)
+            }
+            _ => {
+                // [RECON] Ambiguous: resolved only by a prior that exactly one fits.
+                let Some((t_p, m_p, var_t, var_a)) = prior else {
+                    return Solved::Ambiguous;
+                };
+                let mut fits = distinct
+                    .into_iter()
+                    .filter(|(c, _)| pose_distance2(c, t_p, &m_p, (var_t, var_a)) <= gate);
+                match (fits.next(), fits.next()) {
+                    (Some((c, order)), None) => Solved::One(Box::new(c), order, true),
+                    _ => Solved::Ambiguous,
                 }
-                (c, order, amb)
-            })
+            }
+        }
+    }
+
+    /// The candidate refined over the sources of `order` (with its covariance), when
+    /// `refine` is set.
+    fn refined(&self, los: &[Vector3<f64>], order: &[usize; 4], mut c: Candidate) -> Candidate {
+        if !self.config.refine {
+            return c;
+        }
+        let (l, p): (Vec<_>, Vec<_>) = order
+            .iter()
+            .enumerate()
+            .filter(|(_, i)| **i != usize::MAX)
+            .map(|(k, &i)| (los[i], self.layout[k]))
+            .unzip();
+        let (t, m, rms, info) = refine_pose(&l, &p, c.t, c.m);
+        c.t = t;
+        c.m = m;
+        c.err = rms;
+        c.vars = info_vars(&info, self.config.sigma_angle_rad.powi(2));
+        c.info = info;
+        c.cone = self.cone_angle(&m);
+        for (k, &i) in order.iter().enumerate() {
+            if i != usize::MAX {
+                c.ranges[k] = (t + m.transpose() * self.layout[k]).norm();
+            }
+        }
+        c
     }
 
     /// Solve with the four roles known: triangle (1, 3, p), root chosen by the fourth
@@ -564,6 +736,118 @@ mod tests {
             ..DockingNavConfig::default()
         };
         assert!(cone.validate().is_err());
+    }
+
+    /// Noise-free sightings of `which` sources for source 1 at `t` (body axes, the sensor
+    /// at the body origin, sensor axes = body axes) and attitude `m` (body to target).
+    fn frame3(t: &Vector3<f64>, m: &Matrix3<f64>, which: &[usize]) -> DockingSensorFrame {
+        let p = source_positions_target(1.0);
+        DockingSensorFrame {
+            t_s: 1.0,
+            sightings: which
+                .iter()
+                .map(|&k| crate::io::SourceSighting::from_los(&(t + m.transpose() * p[k])))
+                .collect(),
+            status: crate::io::SensorStatus::Valid,
+        }
+    }
+
+    fn mount0() -> DockingSensorMount {
+        DockingSensorMount {
+            q_body_to_sensor: UnitQuaternion::identity(),
+            position_body_m: Vector3::zeros(),
+        }
+    }
+
+    /// Poses 2-10 m out with up to 12 deg per axis and 10 % lateral offset (inside the cone).
+    fn poses() -> impl Iterator<Item = (Vector3<f64>, Matrix3<f64>)> {
+        let mut g = crate::rng::SplitMix64::new(31);
+        (0..400).map(move |_| {
+            let range = g.uniform_in(2.0, 10.0);
+            let gam = Vector3::from_fn(|_, _| g.uniform_in(-0.2, 0.2));
+            let m = (Rotation3::from_axis_angle(&Vector3::z_axis(), gam.z)
+                * Rotation3::from_axis_angle(&Vector3::y_axis(), gam.y)
+                * Rotation3::from_axis_angle(&Vector3::x_axis(), gam.x))
+            .into_inner();
+            let t = Vector3::new(
+                range,
+                g.uniform_in(-0.1, 0.1) * range,
+                g.uniform_in(-0.1, 0.1) * range,
+            );
+            (t, m)
+        })
+    }
+
+    #[test]
+    fn three_sources_ambiguous_geometry_is_rejected_without_a_prior_and_resolved_with_one() {
+        let cfg = DockingNavConfig {
+            source_set: SourceSet::P2,
+            ..DockingNavConfig::default()
+        };
+        let (mut ambiguous, mut unique) = (0, 0);
+        for (t, m) in poses() {
+            let f = frame3(&t, &m, &[0, 1, 2]);
+            let mut nav = DockingNav::new(cfg);
+            match nav.update(&f, &mount0()) {
+                Ok(sol) => {
+                    // A unique geometry: accepted, and it is the truth.
+                    assert!((sol.r_hatch_body_m - t).norm() < 1e-6, "{t} {m}");
+                    assert!(!sol.ambiguous);
+                    unique += 1;
+                }
+                Err(RejectReason::Geometry) => {
+                    assert_eq!(nav.ambiguous_rejected, 1, "{t} {m}");
+                    ambiguous += 1;
+                    // A prediction near the truth (3 cm, 0.3 deg off; sigma 5 cm, 0.5 deg)
+                    // picks the true solution out of the candidates.
+                    let near = PosePrior {
+                        r_hatch_body_m: t + Vector3::new(0.03, 0.0, -0.03),
+                        m_body_to_target: m * Rotation3::new(Vector3::new(0.0, 0.005, 0.0))
+                            .into_inner(),
+                        sigma_position_m: 0.05,
+                        sigma_attitude_rad: 0.5f64.to_radians(),
+                    };
+                    let sol = nav
+                        .update_with_prior(&frame3(&t, &m, &[0, 1, 2]), &mount0(), Some(&near))
+                        .unwrap_or_else(|r| panic!("{r:?}: {t} {m}"));
+                    assert!(sol.ambiguous);
+                    assert!((sol.r_hatch_body_m - t).norm() < 1e-6);
+                    // A prediction too vague to tell them apart: still rejected.
+                    let vague = PosePrior {
+                        sigma_position_m: 100.0,
+                        sigma_attitude_rad: 3.0,
+                        ..near
+                    };
+                    let mut nav = DockingNav::new(cfg);
+                    assert_eq!(
+                        nav.update_with_prior(&f, &mount0(), Some(&vague)),
+                        Err(RejectReason::Geometry)
+                    );
+                    assert_eq!(nav.ambiguous_rejected, 1);
+                }
+                Err(r) => panic!("{r:?}"),
+            }
+        }
+        println!("three sources: {unique} unique, {ambiguous} ambiguous of 400");
+        assert!(ambiguous > 0 && unique > 0, "{ambiguous} {unique}");
+    }
+
+    #[test]
+    fn three_sources_solution_within_noise_of_another_is_one_solution() {
+        // Two candidates that differ by less than their noise are merged: the distance
+        // test is normalised by the variances.
+        let c = |dx: f64| Candidate {
+            t: Vector3::new(5.0 + dx, 0.0, 0.0),
+            m: Matrix3::identity(),
+            ranges: [0.0; 4],
+            err: 0.0,
+            cone: 0.0,
+            info: None,
+            vars: (1e-4, 1e-6),
+        };
+        let a = c(0.0);
+        assert!(pose_distance2(&c(0.01), a.t, &a.m, a.vars()) < 22.46);
+        assert!(pose_distance2(&c(0.1), a.t, &a.m, a.vars()) > 22.46);
     }
 
     #[test]

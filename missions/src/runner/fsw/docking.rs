@@ -17,7 +17,8 @@
 //! latest at d, or when docking navigation is lost in the zone): the law fires nothing more
 //! and the sensor is no longer read; the contact segment, `runner::contact`, takes over by
 //! geometry (the event says whether the closing speed is in the band); during the coast the coast DAP holds the body rate at the target frame's
-//! estimated rate with the `coast_jets` (no translation),
+//! estimated rate with the `coast_jets` (no translation) until the contact predicted from the
+//! hand-over, then free drift ("docking_coast_hold_end"),
 //! "docking_phase1_late" when Phase 1 misses its time limit and "docking_timeout" when the
 //! phase ends without contact.
 
@@ -25,6 +26,7 @@ use super::control::Control;
 use super::docking_nav::DockingNavSummary;
 use crate::error::MissionError;
 use crate::model::rendezvous::DockingSettings;
+use gnc::control::jet_select::AxisFiring;
 use gnc::docking_control::{DockingLaw, DockingLawInput, DockingPhase, JetAuthority, PortFrame};
 use gnc::nav::docking::DockingSolution;
 use nalgebra::Vector3;
@@ -96,6 +98,8 @@ pub(crate) struct DockingRun {
     next_cycle_s: f64,
     phase: DockingPhase,
     coasting: bool,
+    /// The coast rate hold has ended at the predicted contact (free drift).
+    hold_ended: bool,
     ended: bool,
     late_reported: bool,
     /// Estimated probe distance of the last law cycle, m.
@@ -188,6 +192,7 @@ impl DockingRun {
             next_cycle_s: t_s,
             phase: DockingPhase::Align,
             coasting: false,
+            hold_ended: false,
             ended: false,
             late_reported: false,
             last_probe_distance_m: f64::INFINITY,
@@ -257,6 +262,32 @@ impl DockingRun {
             ));
         }
         if self.coasting {
+            if self.hold_ended {
+                return Ok(false);
+            }
+            // The coast rate hold ends at the contact predicted from the hand-over (the
+            // probe distance then at the estimated closing speed): once in contact the
+            // mechanism holds the vehicles together, and the hold's pulses fired into it
+            // (primary roll pairs through capture and retraction, seeds 2, 3, 6 of the sweep
+            // in the report of issue 6). The DAP is set to free drift.
+            let since_handover = since - self.report.coast_after_s.unwrap_or(since);
+            let closing = self
+                .report
+                .closing_speed_estimate_m_s
+                .unwrap_or(0.0)
+                .max(0.0);
+            if self.last_probe_distance_m - closing * since_handover <= 0.0 {
+                self.hold_ended = true;
+                let off = [AxisFiring::OFF; 3];
+                ctl.fire_direct(model, t, self.s.coast_jets, &off, &off, self.s.cycle_s)?;
+                ev.push((
+                    "docking_coast_hold_end",
+                    format!(
+                        "docking: contact predicted ({:.2} m at {closing:.4} m/s from the hand-over): the coast rate hold ends, free drift",
+                        self.last_probe_distance_m
+                    ),
+                ));
+            }
             return Ok(false);
         }
         self.report.cycles += 1;

@@ -44,6 +44,13 @@ pub struct DockingNavSummary {
     pub filter_accepted: u64,
     /// Frames accepted and rejected by reason.
     pub counters: MarkCounts,
+    /// Of the `geometry` rejections, the ambiguous three-light frames (two solutions
+    /// distinct beyond noise that the filter's prediction did not resolve).
+    #[serde(default)]
+    pub ambiguous_rejected: u64,
+    /// Three-light frames whose ambiguity the filter's prediction resolved.
+    #[serde(default)]
+    pub ambiguous_resolved: u64,
 }
 
 /// The channel: navigator, mount, counters and the last solution.
@@ -56,6 +63,8 @@ pub(crate) struct DockingNavChannel {
     pub solved: u64,
     /// Solutions the filter accepted (innovation gate).
     pub accepted: u64,
+    /// Ambiguous three-light solutions the filter's prediction resolved.
+    pub ambiguous_resolved: u64,
     /// This cycle's outcome: the solution or the rejection reason.
     pub last: Option<Result<DockingSolution, RejectReason>>,
     /// Sightings in the last frame.
@@ -125,6 +134,7 @@ impl DockingNavChannel {
             frames: 0,
             solved: 0,
             accepted: 0,
+            ambiguous_resolved: 0,
             last: None,
             last_sightings: 0,
             filter,
@@ -151,9 +161,30 @@ impl DockingNavChannel {
     ) -> Result<Option<DockingSolution>, MissionError> {
         self.frames += 1;
         self.last_sightings = frame.sightings.len();
-        let out = self.nav.update(frame, &self.mount);
-        if out.is_ok() {
+        // Source identification by prediction: the filter's estimate predicted to this
+        // frame resolves an ambiguous three-light solution (only when exactly one candidate
+        // fits it; otherwise the frame is rejected, `DockingNav::update_with_prior`). The
+        // floors are the filter's measurement floor and the sensor's angular noise.
+        let prior = self
+            .filter
+            .predict(frame.t_s, omega_body, dv_body, lever_body)
+            .map_err(|source| MissionError::Control {
+                t_s: frame.t_s,
+                what: "docking filter".into(),
+                source,
+            })?
+            .map(|e| {
+                e.pose_prior(
+                    self.filter.config().min_sigma_m,
+                    self.nav.config.sigma_angle_rad,
+                )
+            });
+        let out = self
+            .nav
+            .update_with_prior(frame, &self.mount, prior.as_ref());
+        if let Ok(sol) = &out {
             self.solved += 1;
+            self.ambiguous_resolved += u64::from(sol.ambiguous);
         }
         self.last = Some(out);
         let raw = out.ok();
@@ -199,6 +230,8 @@ impl DockingNavChannel {
             solved: self.solved,
             filter_accepted: self.accepted,
             counters: self.nav.counters.into(),
+            ambiguous_rejected: self.nav.ambiguous_rejected,
+            ambiguous_resolved: self.ambiguous_resolved,
         }
     }
 
