@@ -21,16 +21,10 @@ use std::time::Instant;
 
 const FT: f64 = 0.3048;
 
-/// Seed of the run checked here. The shipped mission's seed 31 docked before docking
-/// navigation rejected unresolved three-light ambiguities (issue 6); with it, seed 31 ends
-/// in the mechanism's structural limit in retraction (closing 0.048 ft/s, 2.9 deg of
-/// misalignment at contact) and seeds 2 and 5 of 1..8 dock: the approach is not yet robust
-/// across seeds (see the issue's sweep), and this test flies one that docks.
-const SEED: u64 = 5;
-
 fn fly(file: &str) -> (Summary, f64) {
-    let mut m = load_mission(Path::new(file)).expect("shipped mission loads");
-    m.seed = SEED;
+    // The shipped seed (5) docks; the approach is not yet robust across seeds (seeds 2 and 5
+    // of 1..8 dock, see the file's header).
+    let m = load_mission(Path::new(file)).expect("shipped mission loads");
     let wall = Instant::now();
     let s = run_mission_headless(&m, &mut |_, _| {}, &mut |_| {}).expect("run");
     assert_eq!(s.outcome, Outcome::Completed, "{file}: {:?}", s.outcome);

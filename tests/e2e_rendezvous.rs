@@ -1,13 +1,15 @@
-//! End to end: `rvd run missions/skylab.toml` flies the rendezvous sequence from insertion
-//! to station keeping (9.8.1.1 plan and re-solves, every maneuver burned, 9.8.1.2 braking,
-//! 9.9 station keeping), and `rvd check` locates sequence errors.
+//! End to end: `rvd run missions/skylab.toml` flies the whole mission from insertion to a hard
+//! dock (9.8.1.1 plan and re-solves, every maneuver burned, 9.8.1.2 braking, 9.9 station
+//! keeping, the 9.10 docking phase, the probe-and-drogue contact), with first contact within
+//! the seed's limits (part3 section 7: closing 0.05-0.1 ft/s, lateral at the probe <= 1 ft,
+//! misalignment <= 2 deg per axis, roll <= 2 deg), and `rvd check` locates sequence errors.
 
 mod common;
 
 use common::{rvd, scratch, summary, text};
 
 #[test]
-fn e2e_skylab_rendezvous_reaches_station_keeping() {
+fn e2e_skylab_mission_docks_within_the_seed_contact_limits() {
     let dir = scratch("e2e_rendezvous", "skylab");
     let out = dir.to_str().unwrap();
     let o = rvd(&["run", "missions/skylab.toml", "--out", out]);
@@ -34,7 +36,8 @@ fn e2e_skylab_rendezvous_reaches_station_keeping() {
             "MC1",
             "MC2",
             "braking",
-            "station_keeping"
+            "station_keeping",
+            "docking"
         ]
     );
     assert_eq!(r["station_keeping_reached"].as_bool(), Some(true));
@@ -57,7 +60,17 @@ fn e2e_skylab_rendezvous_reaches_station_keeping() {
     }
     // the phases: contiguous, with per-vehicle figures; the orbiter's altitude is Skylab's
     let phases = s["phases"].as_array().unwrap();
-    assert_eq!(phases.len(), 10);
+    assert_eq!(phases.len(), 11);
+    // Per phase: start, duration, delta-v and propellant of each vehicle (issue 6).
+    for p in phases {
+        assert!(p["duration_s"].as_f64().unwrap() >= 0.0, "{p}");
+        let v = p["vehicles"].as_array().unwrap();
+        assert_eq!(v.len(), 2, "{p}");
+        for x in v {
+            assert!(x["dv_m_s"].as_f64().unwrap() >= 0.0, "{p}");
+            assert!(x["propellant_kg"].as_f64().unwrap() >= -1e-9, "{p}");
+        }
+    }
     for w in phases.windows(2) {
         let end = w[0]["start_s"].as_f64().unwrap() + w[0]["duration_s"].as_f64().unwrap();
         assert!((end - w[1]["start_s"].as_f64().unwrap()).abs() < 1e-6);
@@ -83,6 +96,40 @@ fn e2e_skylab_rendezvous_reaches_station_keeping() {
     assert_eq!(phases[5]["name"], "TPI");
     assert!(nav_err(5) < 500.0, "{}", phases[5]);
     assert!(nav_err(8) < 50.0, "{braking}");
+    // Skylab held its torque-equilibrium attitude on its CMGs, far from saturation (the
+    // largest error is the docking's push during the contact, which flies Skylab without
+    // its CMG torque: 0.76 deg).
+    let hold = &s["vehicles"][0]["attitude_hold"];
+    assert!(hold["max_error_deg"].as_f64().unwrap() < 2.0, "{hold}");
+    assert!(
+        hold["peak_momentum_nms"].as_f64().unwrap() < 1000.0,
+        "{hold}"
+    );
+    // The docking phase handed over to the contact mechanism, which docked: first contact
+    // within the seed's limits, and the hard dock ends the run.
+    let dock = &r["docking"];
+    assert_eq!(dock["outcome"], "coast_to_contact", "{dock}");
+    let c = &s["contact"];
+    assert_eq!(c["outcome"], "docked", "{c}");
+    const FT: f64 = 0.3048;
+    let closing = c["closing_speed_m_s"].as_f64().unwrap() / FT;
+    assert!(
+        (0.05..=0.1).contains(&closing),
+        "closing {closing} ft/s: {c}"
+    );
+    let lateral = c["lateral_miss_m"].as_f64().unwrap() / FT;
+    assert!(lateral <= 1.0, "lateral {lateral} ft: {c}");
+    let mis = c["misalignment_deg"].as_array().unwrap();
+    for m in &mis[..2] {
+        assert!(m.as_f64().unwrap().abs() <= 2.0, "{c}");
+    }
+    assert!(c["roll_deg"].as_f64().unwrap().abs() <= 2.0, "{c}");
+    let ended = c["ended_at_s"].as_f64().unwrap();
+    assert!(
+        (s["sim_time_s"].as_f64().unwrap() - ended).abs() < 1.0,
+        "{c}"
+    );
+    assert_eq!(s["outcome"]["status"], "completed");
 }
 
 #[test]
@@ -107,8 +154,8 @@ fn e2e_rendezvous_sequence_errors_are_located() {
             "unknown phase \"berthing\"",
         ),
         (
-            "\"braking\", \"station_keeping\"",
-            "\"braking\", \"docking\"",
+            "\"station_keeping\", \"docking\"]",
+            "\"docking\"]",
             "the sequence has no phase \"station_keeping\"",
         ),
         (
