@@ -93,6 +93,10 @@ pub struct ContactSummary {
     pub stack_mass_kg: Option<f64>,
     /// The docked stack's centre of mass, target body frame, m (docked only).
     pub stack_com_target_body_m: Option<[f64; 3]>,
+    /// Wall-clock time spent flying the mechanism (the contact sub-steps), s (not
+    /// deterministic, as the run's `wall_time_s`; the benchmark's contact share).
+    #[serde(default)]
+    pub wall_time_s: f64,
 }
 
 fn outcome_key(o: &DockingOutcome) -> &'static str {
@@ -261,6 +265,7 @@ impl Contact {
             attenuator_stroke_m: 0.0,
             stack_mass_kg: None,
             stack_com_target_body_m: None,
+            wall_time_s: 0.0,
         });
         Ok(Some(format!(
             "docking contact segment armed: probe tip {dist:.3} m from the drogue apex"
@@ -270,6 +275,22 @@ impl Contact {
     /// Fly both vehicles from `t0` to `t1` with the mechanism. Returns the telemetry events
     /// (kind, text) of the interval.
     pub fn advance(
+        &mut self,
+        env: &Environment,
+        t0: SimTime,
+        t1: SimTime,
+        vehicles: &mut [VehicleSim],
+        recorder: &mut super::Recorder,
+    ) -> Result<Vec<(&'static str, String)>, Box<dyn std::error::Error + Send + Sync>> {
+        let start = std::time::Instant::now();
+        let out = self.advance_mechanism(env, t0, t1, vehicles, recorder);
+        if let Some(s) = self.summary.as_mut() {
+            s.wall_time_s += start.elapsed().as_secs_f64();
+        }
+        out
+    }
+
+    fn advance_mechanism(
         &mut self,
         env: &Environment,
         t0: SimTime,

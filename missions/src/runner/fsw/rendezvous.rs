@@ -77,6 +77,10 @@ pub struct PhaseReport {
     /// Error of its relative velocity there, m/s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nav_vel_error_start_m_s: Option<f64>,
+    /// Wall-clock time the run spent in the phase (integration, flight software, contact),
+    /// s: the benchmark's per-phase figure, not deterministic (as the run's `wall_time_s`).
+    #[serde(default)]
+    pub wall_time_s: f64,
 }
 
 /// What the harness hands the sequencer of the truth, for the phase bookkeeping only
@@ -145,6 +149,8 @@ pub(crate) struct Sequencer {
     keeper: StationKeeper,
     burn_open: Option<usize>,
     phase_start: Option<(f64, PhaseTruth)>,
+    /// Wall clock at the active phase's start.
+    phase_wall: Option<std::time::Instant>,
     planned_dv_m_s: f64,
     next_proximity_s: f64,
     /// Finished phases.
@@ -237,6 +243,7 @@ impl Sequencer {
             next_index: first_index,
             burn_open: None,
             phase_start: None,
+            phase_wall: None,
             planned_dv_m_s: 0.0,
             next_proximity_s: 0.0,
             reports: Vec::new(),
@@ -319,6 +326,7 @@ impl Sequencer {
     fn start_phase(&mut self, t_s: f64, truth: &PhaseTruth, ev: &mut Vec<(&'static str, String)>) {
         let name = self.name(self.cur);
         self.phase_start = Some((t_s, *truth));
+        self.phase_wall = Some(std::time::Instant::now());
         self.planned_dv_m_s = 0.0;
         self.done = false;
         self.commanded = None;
@@ -356,6 +364,10 @@ impl Sequencer {
                 speed_end_m_s: truth.speed_m_s,
                 nav_pos_error_start_m: s.nav_error.map(|e| e.0),
                 nav_vel_error_start_m_s: s.nav_error.map(|e| e.1),
+                wall_time_s: self
+                    .phase_wall
+                    .take()
+                    .map_or(0.0, |w| w.elapsed().as_secs_f64()),
             });
         }
         ev.push((
