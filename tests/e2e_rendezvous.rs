@@ -130,6 +130,29 @@ fn e2e_skylab_mission_docks_within_the_seed_contact_limits() {
         "{c}"
     );
     assert_eq!(s["outcome"]["status"], "completed");
+    // The quick-look report of the full mission (issue 9): every plot has data, contact
+    // included, and every plot file is an SVG image.
+    let html = std::fs::read_to_string(dir.join("report/index.html")).unwrap();
+    assert!(
+        html.contains("19 plots, 0 of them without data"),
+        "report summary line"
+    );
+    assert!(!html.contains("class=\"nodata\""));
+    for f in [
+        "approach.svg",
+        "approach_near.svg",
+        "range_rate.svg",
+        "nav_position.svg",
+        "attitude_orbiter.svg",
+        "jets_orbiter.svg",
+        "phases_propellant.svg",
+        "contact_speed_lateral.svg",
+        "contact_angles.svg",
+        "contact_force.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.join("report").join(f)).unwrap();
+        assert!(svg.starts_with("<svg"), "{f}");
+    }
 }
 
 #[test]
