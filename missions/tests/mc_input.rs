@@ -341,3 +341,22 @@ fn val_mc_wilson_interval() {
         assert!((percentile(&v, q) - want).abs() < 1e-12, "{q}");
     }
 }
+
+/// The flight software fires the orbiter's engines and jets itself (its rendezvous maneuvers,
+/// DAP and docking cycles): the shipped Skylab batch disperses the OMS thrusts of a mission
+/// with no timeline command, and the usage check accepts them.
+#[test]
+fn regress_mc_flight_software_firings_count_as_used() {
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
+    let file = root.join("missions/skylab.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let m = load_mission_str(&text, &file).unwrap_or_else(|e| panic!("{e}"));
+    assert!(m.timeline.is_empty());
+    let unused = missions::mc::unused(&m);
+    assert!(unused.is_empty(), "{unused:?}");
+    // A jet dispersion on the orbiter is used too (the DAP fires them).
+    let jets = text.clone()
+        + "\n[[monte_carlo.dispersion]]\npath = \"vehicles.orbiter.jet_groups.primary.thrust\"\ndistribution = \"normal\"\nsigma = \"1 %\"\n";
+    let m = load_mission_str(&jets, &file).unwrap_or_else(|e| panic!("{e}"));
+    assert!(missions::mc::unused(&m).is_empty());
+}

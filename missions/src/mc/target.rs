@@ -35,6 +35,7 @@
 
 use super::dim::Dim;
 use super::sensors;
+use crate::model::flight_plan::{FlightCommand, Propulsion};
 use crate::model::{CommandKind, Mission, MissionVehicle};
 use vehicles::model::JetGroup;
 
@@ -678,10 +679,30 @@ impl Target {
                 _ => None,
             })
         };
-        let thrusts = burns().next().is_some() || fired_jets().next().is_some();
+        // The orbiter's flight software fires its own engines and jets: the OMPS engines of
+        // its flight plan's burns and of its rendezvous maneuvers, its jets for every DAP,
+        // translation and docking cycle (gimbals: its TVC).
+        let fsw_engines: Vec<usize> = if mv.role == crate::model::Role::Orbiter {
+            let plan = mission.flight_plan.iter().filter_map(|c| match &c.command {
+                FlightCommand::Burn {
+                    propulsion: Propulsion::Omps { engines, .. },
+                    ..
+                } => Some(engines.clone()),
+                _ => None,
+            });
+            plan.chain(mission.rendezvous.as_ref().map(|r| r.engines.clone()))
+                .flatten()
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let fsw_flies = mv.role == crate::model::Role::Orbiter
+            && (!mission.flight_plan.is_empty() || mission.rendezvous.is_some());
+        let thrusts = burns().next().is_some() || fired_jets().next().is_some() || fsw_flies;
         match self {
             Target::Engine { engine, .. } => {
-                let fires = burns().any(|(e, _, _)| e.contains(engine));
+                let fires =
+                    burns().any(|(e, _, _)| e.contains(engine)) || fsw_engines.contains(engine);
                 (!fires).then(|| {
                     format!(
                         "engine \"{}\" never fires in this mission's timeline",
@@ -690,7 +711,8 @@ impl Target {
                 })
             }
             Target::Gimbal { engine, .. } => {
-                let moves = burns().any(|(e, p, y)| e.contains(engine) && (p != 0.0 || y != 0.0));
+                let moves = burns().any(|(e, p, y)| e.contains(engine) && (p != 0.0 || y != 0.0))
+                    || fsw_engines.contains(engine);
                 (!moves).then(|| {
                     format!(
                         "the gimbal of engine \"{}\" is never commanded away from zero, so its \
@@ -700,7 +722,7 @@ impl Target {
                 })
             }
             Target::Jets { jets, .. } => {
-                let fires = fired_jets().any(|f| f.iter().any(|j| jets.contains(j)));
+                let fires = fsw_flies || fired_jets().any(|f| f.iter().any(|j| jets.contains(j)));
                 (!fires).then(|| "none of its jets fires in this mission's timeline".to_string())
             }
             Target::Docking { param, .. } => match param {
