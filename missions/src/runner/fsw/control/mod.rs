@@ -315,29 +315,8 @@ impl Control {
         omega_body: Vector3<f64>,
         rate_deadband_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
-        self.set_mode(model, t, group, DapMode::InertialRateHold { omega_body })?;
-        let attitude = self.settings.dap(group).attitude_deadband_rad;
-        match rate_deadband_rad_s {
-            Some(rate) => self.set_deadbands(model, t, attitude, Vector3::repeat(rate)),
-            None => Ok(()),
-        }
-    }
-
-    /// Replace the active DAP's deadbands (attitude rad, rate rad/s, per body axis) until the
-    /// next mode change.
-    ///
-    /// # Errors
-    /// Jet selection; a deadband the DAP rejects.
-    fn set_deadbands(
-        &mut self,
-        model: &VehicleModel,
-        t: SimTime,
-        attitude_rad: Vector3<f64>,
-        rate_rad_s: Vector3<f64>,
-    ) -> Result<(), MissionError> {
-        self.dap(model, t.secs())?
-            .set_deadbands(attitude_rad, rate_rad_s)
-            .map_err(control_err(t.secs(), "coast DAP deadbands"))
+        let mode = DapMode::InertialRateHold { omega_body };
+        self.set_mode_with_rate_deadband(model, t, group, mode, rate_deadband_rad_s)
     }
 
     /// The direct firings of this cycle ([`Self::fire_direct`]), once.
@@ -409,17 +388,29 @@ impl Control {
         group: JetGroup,
         mode: DapMode,
     ) -> Result<(), MissionError> {
+        self.set_mode_with_rate_deadband(model, t, group, mode, None)
+    }
+
+    /// [`Self::set_mode`] on the group's configured deadbands, with the rate deadband of
+    /// every axis replaced by `rate_deadband_rad_s` if given (until the next mode change).
+    fn set_mode_with_rate_deadband(
+        &mut self,
+        model: &VehicleModel,
+        t: SimTime,
+        group: JetGroup,
+        mode: DapMode,
+        rate_deadband_rad_s: Option<f64>,
+    ) -> Result<(), MissionError> {
         self.group = group;
         self.hold_converged = false;
         let drift = matches!(mode, DapMode::FreeDrift);
         let cfg = self.settings.dap(group);
+        let rate = rate_deadband_rad_s.map_or(cfg.rate_deadband_rad_s, Vector3::repeat);
         let dap = self.dap(model, t.secs())?;
-        // A mode starts on the group's configured deadbands ([`Self::set_deadbands`] may
-        // change them for the mode).
-        if dap.config().rate_deadband_rad_s != cfg.rate_deadband_rad_s
+        if dap.config().rate_deadband_rad_s != rate
             || dap.config().attitude_deadband_rad != cfg.attitude_deadband_rad
         {
-            dap.set_deadbands(cfg.attitude_deadband_rad, cfg.rate_deadband_rad_s)
+            dap.set_deadbands(cfg.attitude_deadband_rad, rate)
                 .map_err(control_err(t.secs(), "coast DAP deadbands"))?;
         }
         dap.set_mode(mode);
