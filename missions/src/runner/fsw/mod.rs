@@ -461,8 +461,13 @@ impl Fsw {
                     .and_then(|c| c.estimate)
                     .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
             });
-            let mut phase_truth = phase_truth(vehicles, self.orbiter, self.target, truth);
-            phase_truth.nav_error = relative_nav_error(&nav, know.target, truth);
+            let phase_truth = phase_truth(
+                vehicles,
+                self.orbiter,
+                self.target,
+                truth,
+                know.target.map(|t| (&nav, t)),
+            );
             let names = [self.name.clone(), self.target_name.clone()];
             let mut ev = Vec::new();
             seq.step(
@@ -633,7 +638,7 @@ impl Fsw {
     /// run inside the docking phase).
     pub fn close(&mut self, t: SimTime, vehicles: &[VehicleSim]) {
         let truth = Truth::take(vehicles, self.orbiter, self.target);
-        let pt = phase_truth(vehicles, self.orbiter, self.target, &truth);
+        let pt = phase_truth(vehicles, self.orbiter, self.target, &truth, None);
         let names = [self.name.clone(), self.target_name.clone()];
         if let Some(q) = self.sequencer.as_mut() {
             q.close(t, &pt, &names);
@@ -1051,36 +1056,32 @@ fn knowledge(
     }
 }
 
-/// Errors (position m, velocity m/s) of the relative state the software knows (its orbiter
-/// estimate `nav` against its target estimate `target_eci`, in the target LVLH) against the
-/// true relative state; for the phase bookkeeping only (never seen by the software).
-fn relative_nav_error(
-    nav: &InertialState,
-    target_eci: Option<(Vector3<f64>, Vector3<f64>)>,
-    truth: &Truth,
-) -> Option<(f64, f64)> {
-    let (r_t, v_t) = target_eci?;
-    let ts = truth.target?;
-    let (r_est, v_est) = Lvlh::new(r_t, v_t).relative_from_eci(&nav.r_eci_m, &nav.v_eci_mps);
-    let (r_true, v_true) =
-        Lvlh::new(ts.r_eci, ts.v_eci).relative_from_eci(&truth.orbiter.r_eci, &truth.orbiter.v_eci);
-    Some(((r_est - r_true).norm(), (v_est - v_true).norm()))
-}
+/// An ECI state: position m, velocity m/s.
+type EciState = (Vector3<f64>, Vector3<f64>);
 
 /// Truth figures for the phase bookkeeping of the summary (never seen by the software).
+/// `known`, the software's orbiter estimate and its target estimate (ECI) if it has one,
+/// gives the errors of the relative state it knows (target LVLH) against the true one.
 fn phase_truth(
     vehicles: &[VehicleSim],
     orbiter: usize,
     target: Option<usize>,
     truth: &Truth,
+    known: Option<(&InertialState, EciState)>,
 ) -> rendezvous::PhaseTruth {
     let o = &vehicles[orbiter];
     let tg = target.map(|i| &vehicles[i]);
-    let (range_m, speed_m_s) = truth.target.map_or((f64::NAN, f64::NAN), |ts| {
-        let (r, v) = Lvlh::new(ts.r_eci, ts.v_eci)
-            .relative_from_eci(&truth.orbiter.r_eci, &truth.orbiter.v_eci);
-        (r.norm(), v.norm())
+    let rel_true = truth.target.map(|ts| {
+        Lvlh::new(ts.r_eci, ts.v_eci).relative_from_eci(&truth.orbiter.r_eci, &truth.orbiter.v_eci)
     });
+    let (range_m, speed_m_s) = rel_true.map_or((f64::NAN, f64::NAN), |(r, v)| (r.norm(), v.norm()));
+    let nav_error = match (known, rel_true) {
+        (Some((nav, (r_t, v_t))), Some((r_true, v_true))) => {
+            let (r, v) = Lvlh::new(r_t, v_t).relative_from_eci(&nav.r_eci_m, &nav.v_eci_mps);
+            Some(((r - r_true).norm(), (v - v_true).norm()))
+        }
+        _ => None,
+    };
     rendezvous::PhaseTruth {
         dv_m_s: [o.dv_sensed_m_s(), tg.map_or(0.0, |v| v.dv_sensed_m_s())],
         mass_kg: [
@@ -1089,6 +1090,6 @@ fn phase_truth(
         ],
         range_m,
         speed_m_s,
-        nav_error: None,
+        nav_error,
     }
 }
