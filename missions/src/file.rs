@@ -50,6 +50,7 @@ pub use flight_plan::{
 
 pub use rendezvous::{
     BrakingModeName, DockedHoldName, DockedSpec, DockingSpec, HoldSpec, RendezvousSection,
+    TrackWingName,
 };
 
 pub use navigation::{

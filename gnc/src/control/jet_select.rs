@@ -14,7 +14,9 @@
 //!   the feasible set with the largest `s alpha_k` wins (ties within 1 % go to the smaller
 //!   linear acceleration, then to fewer jets);
 //! * translation along k, sense s: feasible if `s a_k > 0` and
-//!   `|a_other| <= max_cross_coupling s a_k`; the feasible set with the smallest rotational
+//!   `|a_other| <= max_cross_coupling s a_k` and at least
+//!   [`JetSelectConfig::min_translation_efficiency`] of its thrust acts along the axis; the
+//!   feasible set with the smallest rotational
 //!   coupling `max_j (|alpha_j| / A_j) / (s a_k)` wins, where `A_j` is the rotation
 //!   authority of axis j (the smaller of its two rotation sets' accelerations), i.e. the
 //!   set whose torques the attitude law can cancel most easily per unit of translation
@@ -85,10 +87,20 @@ pub struct JetSelectConfig {
     pub rotation_jets: usize,
     /// Most jets in a translation set. Recommended 3 (one fore jet and a throttled aft pair,
     /// or the reverse: with the duty weights of [`JetSet::weights`] their torques cancel in
-    /// pitch, yaw and roll at once; two jets can balance one axis only).
+    /// pitch, yaw and roll at once; two jets can balance one axis only). Four would let the
+    /// orbiter's canted forward down-firing pair translate without a side force (its
+    /// docking approach took 78 kg less forward RCS), but the Skylab mission's station
+    /// keeping then ran away on 3 of 9 seeds (a 0.02 m/s correction burned 600 s, open in
+    /// issue 6).
     pub translation_jets: usize,
     /// Largest allowed ratio of off-axis to on-axis effect in a set. Recommended 0.5.
     pub max_cross_coupling: f64,
+    /// Least share of a translation set's thrust (each jet's thrust times its duty weight,
+    /// summed) that acts along the commanded axis. Recommended 0.5 (\[RECON\]): without it
+    /// a set whose jets mostly oppose each other (the orbiter's up-firing F2U against its
+    /// down-firing pair, 1 % of their thrust along -z) can win on torque balance alone and
+    /// burn propellant for almost no velocity change.
+    pub min_translation_efficiency: f64,
 }
 
 impl Default for JetSelectConfig {
@@ -97,6 +109,7 @@ impl Default for JetSelectConfig {
             rotation_jets: 2,
             translation_jets: 3,
             max_cross_coupling: 0.5,
+            min_translation_efficiency: 0.5,
         }
     }
 }
@@ -393,6 +406,17 @@ impl JetSelector {
             let mut skip = [[false; 2]; 3];
             let mut offer = |wt: &Weighting, skip: &mut [[bool; 2]; 3]| {
                 let (alpha, acc) = (wt.alpha, wt.acc);
+                // Thrust of the weighting over the mass: the acceleration its jets would give
+                // if they all pushed one way.
+                let thrust_acc = set
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &j)| {
+                        let w = if wt.mask & (1 << i) != 0 { wt.w } else { 1.0 };
+                        w * force[j].norm()
+                    })
+                    .sum::<f64>()
+                    / mass;
                 // Torque in units of each axis's rotation authority (an axis without
                 // authority counts in absolute terms, heavily).
                 let share = (0..3)
@@ -412,6 +436,10 @@ impl JetSelector {
                         let on = s * acc[k];
                         if on <= 0.0 || off_axis_norm(&acc, k) > cfg.max_cross_coupling * on {
                             skip[k][si] = true;
+                            continue;
+                        }
+                        if on < cfg.min_translation_efficiency * thrust_acc {
+                            // Another weighting of the subset may still pass.
                             continue;
                         }
                         let coupling = share / on;
@@ -731,6 +759,69 @@ mod tests {
             sel.combine(JetGroup::Vernier, &rot, &[AxisFiring::OFF; 3], 0.08)
                 .is_empty()
         );
+    }
+
+    /// A translation set must spend at least `min_translation_efficiency` of its thrust
+    /// along the axis: the orbiter's pathology, an up-firing jet against a down-firing pair
+    /// at the same station (torques cancel, 1 % of the thrust left along the axis), loses
+    /// to a balanced fore-aft pair with a little roll although its torque balance is better.
+    #[test]
+    fn opposing_jets_do_not_make_a_translation_set() {
+        let jet = |name: &str, p: [f64; 3], d: [f64; 3], thrust_n: f64| JetSpec {
+            name: name.into(),
+            position_body_m: Vector3::from(p),
+            direction_body: Vector3::from(d),
+            thrust_n,
+            min_on_time_s: 0.04,
+            group: JetGroup::Primary,
+        };
+        let t = JetTable {
+            jets: vec![
+                // Balanced +z pair (fore jet throttled by the arm ratio), slightly off the
+                // roll axis: a small roll torque per unit of translation.
+                jet("FORE_UP", [2.0, 0.05, 0.0], [0.0, 0.0, 1.0], 100.0),
+                jet("AFT_UP", [-1.0, 0.05, 0.0], [0.0, 0.0, 1.0], 100.0),
+                // Two opposing jets side by side: their pitch torques all but cancel,
+                // 1 N net.
+                jet("MID_UP", [0.5, 0.0, 0.0], [0.0, 0.0, 1.0], 100.0),
+                jet("MID_DOWN", [0.505, 0.0, 0.0], [0.0, 0.0, -1.0], 99.0),
+                // Rotation authority about every axis (and the -z set).
+                jet("R1", [0.0, 1.0, 0.0], [0.0, 0.0, -1.0], 100.0),
+                jet("R2", [0.0, -1.0, 0.0], [0.0, 0.0, -1.0], 100.0),
+                jet("P1", [3.0, 0.0, 0.0], [0.0, 0.0, -1.0], 100.0),
+                jet("Y1", [3.0, 0.0, 0.0], [0.0, 1.0, 0.0], 100.0),
+                jet("Y2", [3.0, 0.0, 0.0], [0.0, -1.0, 0.0], 100.0),
+            ],
+        };
+        let inertia = Matrix3::from_diagonal(&Vector3::new(100.0, 800.0, 800.0));
+        let select = |eff: f64| {
+            let cfg = JetSelectConfig {
+                min_translation_efficiency: eff,
+                ..JetSelectConfig::default()
+            };
+            JetSelector::new(&t, 1000.0, &Vector3::zeros(), &inertia, &cfg).unwrap()
+        };
+        let names = |sel: &JetSelector| -> Vec<&str> {
+            let set = sel.translation_set(JetGroup::Primary, 2, 1);
+            set.jets.iter().map(|&j| t.jets[j].name.as_str()).collect()
+        };
+        // Without the test the nearly torque-free opposing pair wins, for 1 mm/s^2.
+        let loose = select(0.0);
+        assert!(names(&loose).contains(&"MID_DOWN"), "{:?}", names(&loose));
+        assert!(loose.translation_accel(JetGroup::Primary, 2, 1) < 0.002);
+        // With it, the fore-aft pair: all of its thrust along +z.
+        let sel = select(0.5);
+        let set = sel.translation_set(JetGroup::Primary, 2, 1);
+        assert!(!names(&sel).contains(&"MID_DOWN"), "{:?}", names(&sel));
+        let thrust: f64 = set
+            .jets
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| set.weight(i) * t.jets[j].thrust_n)
+            .sum();
+        let on = sel.translation_accel(JetGroup::Primary, 2, 1);
+        assert!(on * 1000.0 >= 0.5 * thrust, "{on} {thrust}");
+        assert!(on >= 0.09, "{on}");
     }
 
     #[test]

@@ -8,6 +8,17 @@ use serde::Deserialize;
 use vehicles::located::Located;
 use vehicles::units::{Angle, AngularRate, Length, Quantity, Speed, Time};
 
+/// `track_wing`: where the radar pointing puts body +y (the wing), as far as the boresight
+/// allows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TrackWingName {
+    /// On the negative orbit normal.
+    MinusOrbitNormal,
+    /// On the positive orbit normal (the approach rolled 180 deg about the line of sight).
+    PlusOrbitNormal,
+}
+
 /// 9.8.1.2 braking scheme s_LAM.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
@@ -80,6 +91,9 @@ pub struct RendezvousSection {
     pub braking_delay: Option<Located<Quantity<Time>>>,
     /// Station-keeping hold range on the approach axis (-V-bar).
     pub hold_range: Option<Located<Quantity<Length>>>,
+    /// Half-angle gamma of the station-keeping zone's cone about the approach axis (the
+    /// 9.8.1.2 termination test; default 10 deg).
+    pub zone_cone: Option<Located<Quantity<Angle>>>,
     /// How long to keep station before the sequence ends (hand-off to docking).
     pub station_keeping: Located<Quantity<Time>>,
     /// Proximity flight-software cycle.
@@ -92,6 +106,9 @@ pub struct RendezvousSection {
     pub track_retarget: Option<Located<Quantity<Angle>>>,
     /// Jet group of the radar pointing (default: `jets`).
     pub track_jets: Option<Located<JetGroupName>>,
+    /// Side of the orbit plane the body +y axis (the wing) faces while pointing (default
+    /// `minus_orbit_normal`): the roll of the approach about the line of sight.
+    pub track_wing: Option<Located<TrackWingName>>,
     /// The automatic docking phase (required when "docking" is a phase).
     pub docking: Option<Located<DockingSpec>>,
     /// The docked stack's flight (phase "docked").

@@ -4,7 +4,9 @@
 
 use super::navigation::quantity;
 use super::sim_time;
-use crate::file::{BrakingModeName, DockedHoldName, JetGroupName, RendezvousSection};
+use crate::file::{
+    BrakingModeName, DockedHoldName, JetGroupName, RendezvousSection, TrackWingName,
+};
 use crate::model::rendezvous::{DockedHold, DockedSettings, NavHold, PHASES, RendezvousSettings};
 use crate::model::{MissionVehicle, Role};
 use gnc::control::jet_select::JetGroup;
@@ -361,6 +363,18 @@ pub(crate) fn rendezvous(
         z.range_max_m *= scale;
         station_keeping.hold_point_lvlh_m = Vector3::new(0.0, -range, 0.0);
     }
+    if let Some(c) = &r.zone_cone {
+        let gamma = check::positive(src, c, &format!("{K}.zone_cone"), "zone_cone")?;
+        if gamma > 90f64.to_radians() {
+            return Err(src.at(
+                c.span.clone(),
+                format!("{K}.zone_cone"),
+                format!("zone_cone {:.1} deg is beyond 90 deg", gamma.to_degrees()),
+                Some("a cone half-angle about the approach axis in (0, 90] deg".into()),
+            ));
+        }
+        braking.zone.cone_half_angle_rad = gamma;
+    }
     let prox = quantity(
         src,
         &r.proximity_cycle,
@@ -400,6 +414,10 @@ pub(crate) fn rendezvous(
         align: sim_time(src, &r.align, &format!("{K}.align"), "align", false)?,
         jets: group(r.jets.as_ref()),
         track_jets: group(r.track_jets.as_ref().or(r.jets.as_ref())),
+        track_wing_plus_normal: r
+            .track_wing
+            .as_ref()
+            .is_some_and(|w| w.value == TrackWingName::PlusOrbitNormal),
         holds,
         phases: phase_list,
         braking,

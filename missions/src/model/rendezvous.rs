@@ -81,6 +81,9 @@ pub struct RendezvousSettings {
     pub track_retarget_rad: f64,
     /// Jets of the radar pointing.
     pub track_jets: JetGroup,
+    /// The radar pointing puts body +y on the positive orbit normal (`track_wing =
+    /// "plus_orbit_normal"`) instead of the negative one.
+    pub track_wing_plus_normal: bool,
     /// The automatic docking phase (`[rendezvous.docking]`), when "docking" is a phase.
     pub docking: Option<DockingSettings>,
     /// The docked stack's flight (`[rendezvous.docked]`), when "docked" is a phase.

@@ -78,7 +78,9 @@ pub struct DockingReport {
     /// Velocity change the law commanded (sum of |dv| per axis), m/s.
     pub commanded_dv_m_s: f64,
     /// How the phase ended: "coast_to_contact" (handed over to the contact mechanism),
-    /// "timeout" (no hand-over) or "in_progress" (the run ended before either).
+    /// "timeout" (no hand-over), "propellant_depleted" (a tank of the law's jets ran dry
+    /// before the hand-over: the law stops firing, the vehicle drifts) or "in_progress" (the
+    /// run ended before any).
     pub outcome: String,
     /// The phase's timeout fired (also after a hand-over when the run went on: the contact
     /// attempt did not end the run with a hard dock).
@@ -304,6 +306,23 @@ impl DockingRun {
             }
             return Ok(false);
         }
+        if let Some(tank) = ctl.dry_tank(model, self.s.jets) {
+            // Jets of an empty tank give no thrust: the others would fire unbalanced sets
+            // (translation without its torque balance, rotation without its couple) and
+            // drive the vehicle off; stop and drift instead.
+            self.ended = true;
+            self.report.outcome = "propellant_depleted".into();
+            let off = [AxisFiring::OFF; 3];
+            ctl.fire_direct(model, t, self.s.jets, &off, &off, self.s.cycle_s)?;
+            ev.push((
+                "docking_propellant_depleted",
+                format!(
+                    "docking: the {tank} tank is empty (the flight software's propellant bookkeeping): the law stops firing {:.1} m from contact; free drift",
+                    self.last_probe_distance_m
+                ),
+            ));
+            return Ok(true);
+        }
         self.report.cycles += 1;
         let input = match inputs.and_then(|i| i.solution.map(|s| (s, i.omega_body))) {
             Some((sol, omega)) if sol.v_hatch_body_mps.is_some() => {
@@ -374,9 +393,6 @@ impl DockingRun {
             // zero over the coast; gnc::docking_control::phase2::range_decision).
             self.report.closing_speed_estimate_m_s = Some(-st.range_rate_mps);
             self.report.probe_lateral_estimate_m = Some(st.probe_m);
-            let closing = -st.range_rate_mps;
-            let in_band = (self.s.closing_low_mps..=self.s.closing_high_mps).contains(&closing);
-            let _ = in_band;
             if cmd.phase == DockingPhase::Contact
                 || st.probe_distance_m <= self.s.handover_distance_m
             {

@@ -186,14 +186,16 @@ fn err(t_s: f64, what: &str) -> impl Fn(gnc::GncError) -> MissionError + '_ {
 
 /// The body attitude relative to LVLH (`v_body = q * v_lvlh`) that puts the body vector
 /// `boresight_body` (unit) on `los_lvlh` (unit), with body +y as near the negative orbit
-/// normal (LVLH -z) as the boresight allows, else body +x as near the velocity direction
-/// (LVLH +y) (TRIAD). `None` for degenerate inputs.
+/// normal (LVLH -z; the positive one with `wing_plus_normal`) as the boresight allows, else
+/// body +x as near the velocity direction (LVLH +y) (TRIAD). `None` for degenerate inputs.
 fn pointing_attitude(
     boresight_body: &Vector3<f64>,
     los_lvlh: &Vector3<f64>,
+    wing_plus_normal: bool,
 ) -> Option<UnitQuaternion<f64>> {
+    let normal = if wing_plus_normal { 1.0 } else { -1.0 };
     let (body2, lvlh2) = if boresight_body.y.abs() < 0.9 && los_lvlh.z.abs() < 0.9 {
-        (Vector3::y(), -Vector3::z())
+        (Vector3::y(), Vector3::z() * normal)
     } else {
         (Vector3::x(), Vector3::y())
     };
@@ -559,8 +561,8 @@ impl Sequencer {
     /// the attitude and the estimated range is below `track_range`, the DAP holds, in LVLH,
     /// the attitude that puts the radar boresight on the estimated line of sight (a
     /// fixed LVLH attitude rotates with the orbital rate, as the line of sight nearly does),
-    /// with body +y (the wing) on the negative orbit normal as far as the boresight allows
-    /// (in-plane pitch tracking); it is re-computed when the line of sight has moved
+    /// with body +y (the wing) on the negative orbit normal (`track_wing`: or the positive
+    /// one) as far as the boresight allows (in-plane pitch tracking); it is re-computed when the line of sight has moved
     /// `track_retarget` off the boresight. The orbiter drifts free otherwise.
     fn track(
         &mut self,
@@ -613,7 +615,8 @@ impl Sequencer {
         {
             return Ok(());
         }
-        let Some(q_lvlh_to_body) = pointing_attitude(&b, &los_lvlh) else {
+        let Some(q_lvlh_to_body) = pointing_attitude(&b, &los_lvlh, self.s.track_wing_plus_normal)
+        else {
             return Ok(());
         };
         let first = self.pointing.is_none();
@@ -929,14 +932,19 @@ mod tests {
             Vector3::new(-0.3, 0.2, -0.93),
         ] {
             let los = los.normalize();
-            let q = pointing_attitude(&b, &los).expect("regular geometry");
-            assert!((q * los - b).norm() < 1e-12, "{los}");
-            // In-plane lines of sight keep the wing on the negative orbit normal.
-            if los.z.abs() < 0.2 {
-                let wing_lvlh = q.inverse() * Vector3::y();
-                assert!(wing_lvlh.dot(&-Vector3::z()) > 0.97, "{wing_lvlh}");
+            for (plus, normal) in [(false, -1.0), (true, 1.0)] {
+                let q = pointing_attitude(&b, &los, plus).expect("regular geometry");
+                assert!((q * los - b).norm() < 1e-12, "{los}");
+                // In-plane lines of sight keep the wing on the chosen orbit normal.
+                if los.z.abs() < 0.2 {
+                    let wing_lvlh = q.inverse() * Vector3::y();
+                    assert!(
+                        wing_lvlh.dot(&(Vector3::z() * normal)) > 0.97,
+                        "{wing_lvlh}"
+                    );
+                }
             }
         }
-        assert!(pointing_attitude(&Vector3::zeros(), &Vector3::x()).is_none());
+        assert!(pointing_attitude(&Vector3::zeros(), &Vector3::x(), false).is_none());
     }
 }

@@ -98,6 +98,12 @@ impl MassEstimate {
         self.drain(eng.tank, eng.thrust_n, eng.isp_s, on_s)
     }
 
+    /// Propellant left in tank `tank` by this bookkeeping, kg (0 for an unknown index).
+    #[must_use]
+    pub fn tank_kg(&self, tank: usize) -> f64 {
+        self.tanks_kg.get(tank).copied().unwrap_or(0.0)
+    }
+
     /// Mass properties now.
     #[must_use]
     pub fn properties(&self, model: &VehicleModel) -> MassProperties {

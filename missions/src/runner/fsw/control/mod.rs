@@ -273,6 +273,20 @@ impl Control {
         Ok((trans, rot, sel.group_min_on_time(group, true)))
     }
 
+    /// The first tank feeding a jet of `group` that the flight software's propellant
+    /// bookkeeping (the firings it commanded) has drained, by name: the RCS quantity
+    /// monitor's "empty" (its jets then give no thrust).
+    pub fn dry_tank<'m>(&self, model: &'m VehicleModel, group: JetGroup) -> Option<&'m str> {
+        self.table
+            .jets
+            .iter()
+            .zip(&model.jets)
+            .filter(|(spec, _)| spec.group == group)
+            .map(|(_, jet)| jet.tank)
+            .find(|&tank| self.mass.tank_kg(tank) <= 0.0)
+            .map(|tank| model.tanks[tank].name.as_str())
+    }
+
     /// The flight software's centre-of-mass estimate, body axes, m.
     pub fn com_body_m(&self, model: &VehicleModel) -> Vector3<f64> {
         self.mass.properties(model).com_body_m
