@@ -27,7 +27,11 @@
 //! for by several requests (a rotation and a translation set may share jets) gets the *sum*
 //! of the on-times, so that the effects superpose as the laws assumed (each jet's impulse is
 //! linear in its on-time). Where the sum would exceed the cycle, rotation has priority: the
-//! rotation requests are merged first and the translation requests only fill the time left.
+//! rotation requests are merged first and the translation requests only fill the time left,
+//! each set as a whole: its on-time is cut to the longest that every one of its jets can
+//! still give at its duty weight, so a cut set keeps its torque balance (cut jet by jet, a
+//! throttled fore-aft set turns into a torque the attitude law then fights, the start of a
+//! runaway the Skylab station keeping showed with four-jet sets).
 //! The per-cycle work is a table look-up, no search.
 //!
 //! Minimum on-times are the laws' business, not the merger's: every law raises the first
@@ -646,7 +650,7 @@ impl JetSelector {
         cycle_s: f64,
     ) -> JetCommands {
         let mut out: JetCommands = Vec::with_capacity(8);
-        let mut push = |set: &JetSet, on: f64| {
+        let push = |out: &mut JetCommands, set: &JetSet, on: f64| {
             for (i, &j) in set.jets.iter().enumerate() {
                 let t = (on * set.weight(i)).min(cycle_s);
                 match out.iter_mut().find(|(i, _)| *i == j) {
@@ -657,12 +661,28 @@ impl JetSelector {
         };
         for (k, r) in rotation.iter().enumerate() {
             if r.u != 0 && r.on_time_s > 0.0 {
-                push(self.rotation_set(group, k, r.u), r.on_time_s);
+                push(&mut out, self.rotation_set(group, k, r.u), r.on_time_s);
             }
         }
         for (k, t) in translation.iter().enumerate() {
             if t.u != 0 && t.on_time_s > 0.0 {
-                push(self.translation_set(group, k, t.u), t.on_time_s);
+                let set = self.translation_set(group, k, t.u);
+                // The longest on-time every jet of the set can still give at its duty
+                // weight: a set cut short as a whole keeps its torque balance, one cut jet
+                // by jet would not.
+                let room = set
+                    .jets
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &j)| {
+                        let used = out.iter().find(|e| e.0 == j).map_or(0.0, |e| e.1);
+                        (cycle_s - used).max(0.0) / set.weight(i)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                let on = t.on_time_s.min(room);
+                if on > 0.0 {
+                    push(&mut out, set, on);
+                }
             }
         }
         out.sort_unstable_by_key(|e| e.0);
@@ -822,6 +842,61 @@ mod tests {
         let on = sel.translation_accel(JetGroup::Primary, 2, 1);
         assert!(on * 1000.0 >= 0.5 * thrust, "{on} {thrust}");
         assert!(on >= 0.09, "{on}");
+    }
+
+    /// Rotation first, and a translation set cut as a whole: when a rotation request
+    /// already fills one of the set's jets for the cycle, the set's other jets do not fire
+    /// alone (they would be a torque, not a translation).
+    #[test]
+    fn a_translation_set_is_cut_as_a_whole_by_rotation() {
+        let t = box_table();
+        let sel = JetSelector::new(
+            &t,
+            1000.0,
+            &Vector3::zeros(),
+            &Matrix3::from_diagonal(&Vector3::new(100.0, 800.0, 800.0)),
+            &JetSelectConfig::default(),
+        )
+        .unwrap();
+        let g = JetGroup::Primary;
+        let cycle = 0.1;
+        let mut checked = 0;
+        for k in 0..3 {
+            for u in [-1i8, 1] {
+                let trans = sel.translation_set(g, k, u);
+                for r in 0..3 {
+                    for v in [-1i8, 1] {
+                        let rot = sel.rotation_set(g, r, v);
+                        let shared = trans.jets.iter().any(|j| rot.jets.contains(j));
+                        if !shared || trans.jets.iter().all(|j| rot.jets.contains(j)) {
+                            continue;
+                        }
+                        let mut rf = [AxisFiring::OFF; 3];
+                        rf[r] = AxisFiring {
+                            u: v,
+                            on_time_s: cycle,
+                        };
+                        let mut tf = [AxisFiring::OFF; 3];
+                        tf[k] = AxisFiring {
+                            u,
+                            on_time_s: cycle,
+                        };
+                        let out = sel.combine(g, &rf, &tf, cycle);
+                        for &j in trans.jets.iter().filter(|j| !rot.jets.contains(j)) {
+                            assert!(
+                                out.iter().all(|e| e.0 != j || e.1 == 0.0),
+                                "axis {k}{u:+} under rotation {r}{v:+}: {out:?}"
+                            );
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            checked > 0,
+            "no rotation set shares a jet with a translation set"
+        );
     }
 
     #[test]
