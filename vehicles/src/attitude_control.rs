@@ -27,10 +27,8 @@
 //!   Within the arc in which they fill, |h| can pass the capacity by that arc's loading; the
 //!   integrator's tidy step (`crate::dynamics::tidy`) then clamps |h| onto the capacity.
 
-use std::cell::Cell;
-
 use crate::model::AttitudeControl;
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use sim::frames::Lvlh;
 
 /// What attitude a controlled vehicle holds.
@@ -86,29 +84,15 @@ impl HoldReference {
     }
 }
 
-/// The LVLH frame's attitude `q_eci_to_lvlh` (nalgebra's iterative `from_matrix`, some 30
-/// iterations each with a sine and cosine). A pure function of the frame's axes, so the last
-/// result is kept per thread and returned again, unrecomputed, for bit-equal axes: the
-/// executive evaluates the hold at an arc's end (`note_hold`) and the integrator's next arc
-/// starts with the derivative at that same state.
+/// The LVLH frame's attitude `q_eci_to_lvlh`: the closed-form (Shepperd) quaternion of the
+/// frame's rotation matrix, whose columns `Lvlh::new` builds orthonormal to rounding.
+/// (nalgebra's iterative `from_matrix`, some 30 iterations each with a sine and a cosine, took
+/// 38 % of the Skylab mission's wall time here, evaluated at every derivative of the CMG
+/// hold.)
 fn q_eci_to_lvlh(lvlh: &Lvlh) -> UnitQuaternion<f64> {
-    thread_local! {
-        static LAST: Cell<Option<([u64; 9], UnitQuaternion<f64>)>> = const { Cell::new(None) };
-    }
-    let mut key = [0u64; 9];
-    for (k, c) in lvlh.c_lvlh_to_eci.iter().enumerate() {
-        key[k] = c.to_bits();
-    }
-    LAST.with(|last| {
-        if let Some((k, q)) = last.get()
-            && k == key
-        {
-            return q;
-        }
-        let q = UnitQuaternion::from_matrix(&lvlh.c_lvlh_to_eci.transpose());
-        last.set(Some((key, q)));
-        q
-    })
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+        lvlh.c_lvlh_to_eci.transpose(),
+    ))
 }
 
 /// A vehicle's attitude hold: its hardware, what it holds, and whether its gyros are full.
