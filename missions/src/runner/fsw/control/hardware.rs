@@ -40,9 +40,10 @@ pub fn jet_table(model: &VehicleModel) -> JetTable {
 pub struct MassEstimate {
     tanks_kg: [f64; MAX_TANKS],
     /// The last selector built ([`MassEstimate::selector`]) and what it was built from: the
-    /// jet table and the bits of the mass properties. The selector is a pure function of
-    /// them, so a request with the same inputs (the flight software asks several times a
-    /// cycle, and between firings the mass model does not change) gets it again unbuilt.
+    /// jet table and the mass properties. A request whose mass properties are within
+    /// [`SELECTOR_REBUILD`] of those gets it again unbuilt: the selection tables change
+    /// appreciably only as the tanks deplete (`gnc::control::jet_select`: "rebuild the
+    /// selector when they change appreciably"), not with every firing's few grams.
     selector_cache: RefCell<Option<SelectorCache>>,
 }
 
@@ -50,21 +51,24 @@ pub struct MassEstimate {
 #[derive(Debug, Clone)]
 struct SelectorCache {
     table: JetTable,
-    mass_bits: [u64; 13],
+    built_from: MassProperties,
     selector: JetSelector,
 }
 
-/// The exact bits of mass properties (mass, centre of mass, inertia), for cache keys.
-fn mass_bits(mp: &MassProperties) -> [u64; 13] {
-    let mut b = [0u64; 13];
-    b[0] = mp.mass_kg.to_bits();
-    for (k, c) in mp.com_body_m.iter().enumerate() {
-        b[1 + k] = c.to_bits();
-    }
-    for (k, c) in mp.inertia_body_kg_m2.iter().enumerate() {
-        b[4 + k] = c.to_bits();
-    }
-    b
+/// How far the mass properties may move from those a selector was built from before it is
+/// rebuilt (\[RECON\]): relative mass and inertia (largest element) changes, and the
+/// centre of mass's displacement, m. 1e-4 of the orbiter is 14 kg of propellant; 1 mm of
+/// c.g. against the jets' 12-18 m moment arms changes a translation set's torque balance by
+/// under 1e-4 of its thrust moment.
+pub const SELECTOR_REBUILD: (f64, f64) = (1e-4, 1e-3);
+
+/// Whether mass properties `now` are within [`SELECTOR_REBUILD`] of `built`.
+fn selector_still_valid(built: &MassProperties, now: &MassProperties) -> bool {
+    let (rel, com_m) = SELECTOR_REBUILD;
+    let i_scale = built.inertia_body_kg_m2.amax();
+    (now.mass_kg - built.mass_kg).abs() <= rel * built.mass_kg
+        && (now.com_body_m - built.com_body_m).norm() <= com_m
+        && (now.inertia_body_kg_m2 - built.inertia_body_kg_m2).amax() <= rel * i_scale
 }
 
 impl MassEstimate {
@@ -120,10 +124,9 @@ impl MassEstimate {
         table: &JetTable,
     ) -> Result<JetSelector, GncError> {
         let mp = self.properties(model);
-        let key = mass_bits(&mp);
         let mut cache = self.selector_cache.borrow_mut();
         if let Some(c) = cache.as_ref()
-            && c.mass_bits == key
+            && selector_still_valid(&c.built_from, &mp)
             && c.table == *table
         {
             return Ok(c.selector.clone());
@@ -137,7 +140,7 @@ impl MassEstimate {
         )?;
         *cache = Some(SelectorCache {
             table: table.clone(),
-            mass_bits: key,
+            built_from: mp,
             selector: selector.clone(),
         });
         Ok(selector)
