@@ -4,7 +4,7 @@
 //! contact segment), and `rvd check` locates sequence errors.
 //!
 //! The shipped seed does not dock (issue 6): its forward RCS runs dry at the end of docking
-//! phase 1, 42 m from contact, and the law stops firing there (docking outcome
+//! phase 1, 36 m from contact, and the law stops firing there (docking outcome
 //! "propellant_depleted"). The test checks every phase up to the docking, the docking's
 //! record and, should a change make the mission reach the contact or dock again, the
 //! contact's record, that first contact is within the seed's limits (part3 section 7) and
