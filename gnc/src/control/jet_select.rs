@@ -92,10 +92,10 @@ pub struct JetSelectConfig {
     /// Most jets in a translation set. Recommended 3 (one fore jet and a throttled aft pair,
     /// or the reverse: with the duty weights of [`JetSet::weights`] their torques cancel in
     /// pitch, yaw and roll at once; two jets can balance one axis only). Four would let the
-    /// orbiter's canted forward down-firing pair translate without a side force (its
-    /// docking approach took 78 kg less forward RCS), but the Skylab mission's station
-    /// keeping then ran away on 3 of 9 seeds (a 0.02 m/s correction burned 600 s, open in
-    /// issue 6).
+    /// orbiter's canted forward down-firing pair translate without a side force: the Skylab
+    /// mission then docked on seeds 21 and 6, but the docking approach from 1000 ft
+    /// (`missions/docking_approach.toml`) docked on 4 of seeds 1..12 instead of 10, five
+    /// of them dry of forward RCS and drifting into the drogue (issue 6).
     pub translation_jets: usize,
     /// Largest allowed ratio of off-axis to on-axis effect in a set. Recommended 0.5.
     pub max_cross_coupling: f64,
@@ -500,8 +500,8 @@ impl JetSelector {
     }
 
     /// The split weightings of a translation subset \[RECON] (the other weighting is all
-    /// jets at full on-time, [`JetSelector::effect`]): each split of the subset into jets at full on-time (A) and throttled jets (B, one shared
-    /// duty weight w) with `w = -(T_A . T_B) / |T_B|^2` in (0, 1), the weight that leaves the
+    /// jets at full on-time, [`JetSelector::effect`]): each split of the subset into jets at
+    /// full on-time (A) and throttled jets (B, one shared duty weight w) with `w = -(T_A . T_B) / |T_B|^2` in (0, 1), the weight that leaves the
     /// least torque (a fore jet at full on-time, the aft ones throttled by the ratio of
     /// their moment arms: the Shuttle's translation jets are not balanced at equal on-time).
     /// Fills `out` with one [`Weighting`] per admissible split, in mask order.
@@ -638,9 +638,10 @@ impl JetSelector {
 
     /// Merge per-axis rotation and translation requests into one jet command list for a
     /// cycle of `cycle_s` seconds (sorted by jet index). Each jet's on-time is the sum of the
-    /// on-times requested of it, at most `cycle_s`, rotation first (minimum on-times are
-    /// enforced by the laws, see the module documentation). Cannot fail: an axis whose set is empty is simply
-    /// not commanded.
+    /// on-times requested of it, at most `cycle_s`, rotation first, each translation set cut
+    /// as a whole to the time its jets have left (minimum on-times are enforced by the laws,
+    /// see the module documentation). Cannot fail: an axis whose set is empty is simply not
+    /// commanded.
     #[must_use]
     pub fn combine(
         &self,

@@ -314,11 +314,15 @@ impl DockingRun {
             self.report.outcome = "propellant_depleted".into();
             let off = [AxisFiring::OFF; 3];
             ctl.fire_direct(model, t, self.s.jets, &off, &off, self.s.cycle_s)?;
+            let at = if self.last_probe_distance_m.is_finite() {
+                format!("{:.1} m from contact", self.last_probe_distance_m)
+            } else {
+                "before its first cycle".to_string()
+            };
             ev.push((
                 "docking_propellant_depleted",
                 format!(
-                    "docking: the {tank} tank is empty (the flight software's propellant bookkeeping): the law stops firing {:.1} m from contact; free drift",
-                    self.last_probe_distance_m
+                    "docking: the {tank} tank is empty (the flight software's propellant bookkeeping): the law stops firing {at}; free drift"
                 ),
             ));
             return Ok(true);

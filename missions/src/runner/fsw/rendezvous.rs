@@ -562,8 +562,9 @@ impl Sequencer {
     /// the attitude that puts the radar boresight on the estimated line of sight (a
     /// fixed LVLH attitude rotates with the orbital rate, as the line of sight nearly does),
     /// with body +y (the wing) on the negative orbit normal (`track_wing`: or the positive
-    /// one) as far as the boresight allows (in-plane pitch tracking); it is re-computed when the line of sight has moved
-    /// `track_retarget` off the boresight. The orbiter drifts free otherwise.
+    /// one) as far as the boresight allows (in-plane pitch tracking); it is re-computed
+    /// when the line of sight has moved `track_retarget` off the boresight. The orbiter
+    /// drifts free otherwise.
     fn track(
         &mut self,
         t: SimTime,
