@@ -4,7 +4,7 @@
 //! contact segment), and `rvd check` locates sequence errors.
 //!
 //! The shipped seed does not dock (issue 6): its forward RCS runs dry at the end of docking
-//! phase 1, 36 m from contact, and the law stops firing there (docking outcome
+//! phase 1, 39 m from contact, and the law stops firing there (docking outcome
 //! "propellant_depleted"). The test checks every phase up to the docking, the docking's
 //! record and, should a change make the mission reach the contact or dock again, the
 //! contact's record, that first contact is within the seed's limits (part3 section 7) and
@@ -23,8 +23,9 @@ fn e2e_skylab_mission_flies_every_phase_into_the_docking() {
     assert!(o.status.success(), "{}", text(&o));
     let s = summary(&dir);
     let r = &s["rendezvous"];
-    // the insertion plan and a re-solve before each of the 7 maneuvers
-    assert_eq!(r["plans"].as_u64(), Some(8), "{r}");
+    // the insertion plan, a re-solve before each of the 7 maneuvers, and one when the
+    // relative filter converged in the coasts before TPI and MC2 (the phases with a hold)
+    assert_eq!(r["plans"].as_u64(), Some(10), "{r}");
     let reached: Vec<&str> = r["phases_reached"]
         .as_array()
         .unwrap()
@@ -255,4 +256,57 @@ fn e2e_rendezvous_sequence_errors_are_located() {
         assert!(t.contains(want), "{t}");
         assert!(t.contains("rendezvous."), "{t}");
     }
+}
+
+/// Seed 9 used to fly TPI 866 s after the time its dv was solved for: the elevation-angle
+/// search of the TPI re-solve, on the radar-refined target, landed before the alignment
+/// could be done, and the burn went at the earliest time with the stale dv (MC1 15.1 m/s,
+/// MC2 42.7 m/s, braking never ended). Now the plan is re-solved once when the relative
+/// filter converges in the coast before TPI, and a search time still too early is solved
+/// again at the earliest burn time (events "rendezvous_refresh", "rendezvous_late").
+#[test]
+fn regress_late_tpi_search_is_flown_at_a_time_it_was_solved_for() {
+    let src = std::fs::read_to_string("missions/skylab.toml")
+        .unwrap()
+        .replace(
+            "../vehicles",
+            &format!("{}/vehicles", env!("CARGO_MANIFEST_DIR")),
+        );
+    let seed_line = src.lines().find(|l| l.starts_with("seed = ")).unwrap();
+    let src = src.replacen(seed_line, "seed = 9", 1);
+    let dir = scratch("e2e_rendezvous", "late_tpi");
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("skylab_seed9.toml");
+    std::fs::write(&p, src).unwrap();
+    let out = dir.join("out");
+    let o = rvd(&[
+        "run",
+        p.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-report",
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&out);
+    let r = &s["rendezvous"];
+    let flown = r["flown_plan"].as_array().unwrap();
+    let dv = |name: &str| {
+        flown
+            .iter()
+            .find(|f| f[0] == name)
+            .and_then(|f| f[2].as_f64())
+            .unwrap()
+    };
+    assert!(dv("MC1") < 3.0, "{r}");
+    assert!(dv("MC2") < 3.0, "{r}");
+    let reached: Vec<&str> = r["phases_reached"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert!(reached.contains(&"docking"), "{reached:?}");
+    // the insertion plan, 7 maneuver re-solves, 2 refreshes and the late TPI's
+    assert!(r["plans"].as_u64().unwrap() >= 11, "{r}");
 }

@@ -31,8 +31,8 @@ use gnc::attitude::quat::q_eci_to_lvlh;
 use gnc::nav::powered::InertialState;
 use gnc::proximity::{BrakingPhase, BrakingSequencer, RelativeParameters, StationKeeper};
 use gnc::rendezvous::{
-    OrbitState, RendezvousPlan, Schedule, TargetingCall, TargetingConfig, plan_rendezvous,
-    skylab_table2,
+    ManeuverSpec, OrbitState, RendezvousPlan, Schedule, Search, TargetingCall, TargetingConfig,
+    plan_rendezvous, skylab_table2,
 };
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -174,6 +174,9 @@ pub(crate) struct Sequencer {
     stack_hold_set: bool,
     /// The mechanism latched (the phase "docked" follows docking only then).
     hard_dock: bool,
+    /// The maneuver whose plan was re-solved once the relative filter converged during the
+    /// coast before it (`refresh_on_convergence`).
+    refreshed: Option<usize>,
 }
 
 fn err(t_s: f64, what: &str) -> impl Fn(gnc::GncError) -> MissionError + '_ {
@@ -263,6 +266,7 @@ impl Sequencer {
             docking: None,
             stack_hold_set: false,
             hard_dock: false,
+            refreshed: None,
         })
     }
 
@@ -388,13 +392,16 @@ impl Sequencer {
         ));
     }
 
-    /// Plan (or re-solve from maneuver `next`) from the navigated states.
+    /// Plan (or re-solve from maneuver `next`) from the navigated states. With `pin_s`,
+    /// maneuver `next` is solved at that time (s_search = -2, "update to time t_i") instead
+    /// of its own search.
     fn solve(
         &mut self,
         t_s: f64,
         nav: &InertialState,
         know: &Knowledge,
         next: usize,
+        pin_s: Option<f64>,
         ev: &mut Vec<(&'static str, String)>,
     ) -> Result<(), MissionError> {
         let (rt, vt) = know.target.ok_or(MissionError::Control {
@@ -410,7 +417,7 @@ impl Sequencer {
         let chaser = OrbitState::new(t_s, nav.r_eci_m, nav.v_eci_mps)
             .map_err(err(t_s, "rendezvous targeting"))?;
         let target = OrbitState::new(t_s, rt, vt).map_err(err(t_s, "rendezvous targeting"))?;
-        let call = match &self.plan {
+        let mut call = match &self.plan {
             None => TargetingCall {
                 next: 1,
                 next_tig_s: self.s.nc1_s,
@@ -423,7 +430,19 @@ impl Sequencer {
             },
         };
         let first = self.plan.is_none();
-        let plan = plan_rendezvous(&self.cfg, &chaser, &target, &call)
+        let mut cfg = None;
+        if let Some(t_pin) = pin_s
+            && let Some(spec) = next.checked_sub(1).and_then(|i| self.cfg.maneuvers.get(i))
+        {
+            let mut c = self.cfg.clone();
+            c.maneuvers[next - 1] = ManeuverSpec {
+                search: Search::ToManeuverTime,
+                ..*spec
+            };
+            call.next_tig_s = t_pin;
+            cfg = Some(c);
+        }
+        let plan = plan_rendezvous(cfg.as_ref().unwrap_or(&self.cfg), &chaser, &target, &call)
             .map_err(err(t_s, "rendezvous targeting"))?;
         self.summary.plans += 1;
         let list: Vec<String> = plan
@@ -453,6 +472,52 @@ impl Sequencer {
         Ok(())
     }
 
+    /// During the coast before a maneuver that has a `[[rendezvous.hold]]`, re-solve the plan
+    /// from that maneuver once, as soon as the relative filter meets the hold's sigma: the
+    /// maneuver's time (TPI's elevation-angle search) then comes from the radar-based state
+    /// while there is still time to fly it, not from the uplinked target state the last burn
+    /// was planned on (seed 9: 1600 s early, found only at the TPI phase start).
+    fn refresh_on_convergence(
+        &mut self,
+        t_s: f64,
+        nav: &InertialState,
+        know: &Knowledge,
+        ev: &mut Vec<(&'static str, String)>,
+    ) -> Result<(), MissionError> {
+        if !self.done || self.plan.is_none() {
+            return Ok(());
+        }
+        let next = self.s.phases.get(self.cur + 1).copied();
+        let (Some(phase), Some(n)) = (next, maneuver_number(self.name(self.cur + 1))) else {
+            return Ok(());
+        };
+        if self.refreshed == Some(n) {
+            return Ok(());
+        }
+        let Some(h) = self.s.holds.iter().find(|h| h.phase == phase) else {
+            return Ok(());
+        };
+        let Some(sigma) = know.relative.map(|r| r.2) else {
+            return Ok(());
+        };
+        if sigma > h.max_position_sigma_m {
+            return Ok(());
+        }
+        self.refreshed = Some(n);
+        let before = self.t_ig(n);
+        self.solve(t_s, nav, know, n, None, ev)?;
+        ev.push((
+            "rendezvous_refresh",
+            format!(
+                "{}: relative navigation converged (sigma {sigma:.0} m) during the coast: re-solved, ignition {} -> {} s",
+                self.name(self.cur + 1),
+                before.map_or("none".into(), |t| format!("{t:.0}")),
+                self.t_ig(n).map_or("none".into(), |t| format!("{t:.0}"))
+            ),
+        ));
+        Ok(())
+    }
+
     /// One sequencer step at `t` (before the executive's cycle); commands go to `ctl`.
     #[allow(clippy::too_many_arguments)]
     pub fn step(
@@ -474,7 +539,7 @@ impl Sequencer {
             self.started = true;
             self.start_phase(t_s, truth, ev);
             if self.name(self.cur) == "insertion" {
-                self.solve(t_s, nav, know, 1, ev)?;
+                self.solve(t_s, nav, know, 1, None, ev)?;
                 self.done = true;
                 self.done_at_s = t_s;
             } else {
@@ -535,6 +600,7 @@ impl Sequencer {
             self.next_proximity_s = t_s;
             self.entered(t_s, model, ev)?;
         }
+        self.refresh_on_convergence(t_s, nav, know, ev)?;
         let name = self.name(self.cur);
         if let Some(n) = maneuver_number(name)
             && self.commanded.is_none()
@@ -783,7 +849,29 @@ impl Sequencer {
             }
             self.hold_since_s = None;
         }
-        self.solve(t_s, nav, know, number, ev)?;
+        self.solve(t_s, nav, know, number, None, ev)?;
+        // A search (TPI's elevation angle) that lands before the maneuver can be flown: the
+        // burn cannot happen then, and its dv was solved for that time and state. Solve it
+        // again at the earliest time it can be flown (alignment included), as the crew would
+        // fly TPI late: "update to time t_i".
+        let earliest_omps = t_s + self.s.align.secs();
+        let searched = self
+            .plan
+            .as_ref()
+            .and_then(|p| p.maneuvers.iter().find(|m| m.number == number))
+            .map(|m| m.t_ig_s);
+        if let Some(t_ig) = searched
+            && t_ig < earliest_omps - 1e-6
+            && number <= self.cfg.maneuvers.len()
+        {
+            ev.push((
+                "rendezvous_late",
+                format!(
+                    "{name}: the searched time {t_ig:.0} s is past the earliest burn time {earliest_omps:.0} s: solved again at that time"
+                ),
+            ));
+            self.solve(t_s, nav, know, number, Some(earliest_omps), ev)?;
+        }
         let plan = self.plan.as_ref().expect("solved above");
         let Some(m) = plan.maneuvers.iter().find(|m| m.number == number).cloned() else {
             return Err(MissionError::Control {
