@@ -359,6 +359,24 @@ fn nav_loop_headless_runs_fly_like_runs_with_telemetry() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
+/// Each (from, to, key) edit of `text` (the mission file at `path`) is rejected with a
+/// diagnostic at `key`, on a line of the file.
+fn assert_each_bad_value_is_located(path: &Path, text: &str, cases: &[(&str, &str, &str)]) {
+    for &(from, to, key) in cases {
+        let bad = text.replacen(from, to, 1);
+        assert_ne!(bad, text, "{from}");
+        match load_mission_str(&bad, path) {
+            Ok(_) => panic!("{to}: accepted"),
+            Err(e) => {
+                let d = e.diagnostic().unwrap_or_else(|| panic!("{e}"));
+                assert_eq!(d.key_path, key, "{to}: {e}");
+                assert!(d.line > 1, "{to}: {e}");
+                println!("{e}");
+            }
+        }
+    }
+}
+
 #[test]
 fn nav_loop_bad_navigation_values_are_located() {
     let path = root().join("missions/nav_coast.toml");
@@ -366,7 +384,7 @@ fn nav_loop_bad_navigation_values_are_located() {
         Ok(t) => t,
         Err(e) => panic!("{e}"),
     };
-    for (from, to, key) in [
+    let cases = [
         ("cycle = \"1 s\"", "cycle = \"20 s\"", "navigation.cycle"),
         (
             "coast_cycle = \"60 s\"",
@@ -408,18 +426,8 @@ fn nav_loop_bad_navigation_values_are_located() {
             "air_spacing = \"300 m\"",
             "navigation.air_spacing",
         ),
-    ] {
-        let bad = text.replacen(from, to, 1);
-        assert_ne!(bad, text, "{from}");
-        match load_mission_str(&bad, &path) {
-            Ok(_) => panic!("{to}: accepted"),
-            Err(e) => {
-                let d = e.diagnostic().unwrap_or_else(|| panic!("{e}"));
-                assert_eq!(d.key_path, key, "{to}: {e}");
-                assert!(d.line > 1, "{to}: {e}");
-            }
-        }
-    }
+    ];
+    assert_each_bad_value_is_located(&path, &text, &cases);
 }
 
 #[test]
@@ -598,7 +606,7 @@ fn nav_loop_bad_orbit_and_alignment_values_are_located() {
         Ok(t) => t,
         Err(e) => panic!("{e}"),
     };
-    for (from, to, key) in [
+    let cases = [
         (
             "interval = \"60 s\"\nrange_noise",
             "interval = \"0 s\"\nrange_noise",
@@ -625,17 +633,6 @@ fn nav_loop_bad_orbit_and_alignment_values_are_located() {
             "file = \"../vehicles/skylab.toml\"",
             "navigation.orbit.beacons",
         ),
-    ] {
-        let bad = text.replacen(from, to, 1);
-        assert_ne!(bad, text, "{from}");
-        match load_mission_str(&bad, &path) {
-            Ok(_) => panic!("{to}: accepted"),
-            Err(e) => {
-                let d = e.diagnostic().unwrap_or_else(|| panic!("{e}"));
-                assert_eq!(d.key_path, key, "{to}: {e}");
-                assert!(d.line > 1, "{to}: {e}");
-                println!("{e}");
-            }
-        }
-    }
+    ];
+    assert_each_bad_value_is_located(&path, &text, &cases);
 }

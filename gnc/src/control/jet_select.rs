@@ -724,17 +724,22 @@ mod tests {
         JetTable { jets }
     }
 
-    #[test]
-    fn every_command_has_a_clean_set() {
-        let t = box_table();
-        let sel = JetSelector::new(
-            &t,
+    /// The selector of `box_table` at its test mass properties (1000 kg, cg at the origin).
+    fn box_selector(t: &JetTable) -> JetSelector {
+        JetSelector::new(
+            t,
             1000.0,
             &Vector3::zeros(),
             &Matrix3::from_diagonal(&Vector3::new(100.0, 800.0, 800.0)),
             &JetSelectConfig::default(),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    #[test]
+    fn every_command_has_a_clean_set() {
+        let t = box_table();
+        let sel = box_selector(&t);
         assert!(
             sel.missing(JetGroup::Primary).is_empty(),
             "{:?}",
@@ -851,14 +856,7 @@ mod tests {
     #[test]
     fn a_translation_set_is_cut_as_a_whole_by_rotation() {
         let t = box_table();
-        let sel = JetSelector::new(
-            &t,
-            1000.0,
-            &Vector3::zeros(),
-            &Matrix3::from_diagonal(&Vector3::new(100.0, 800.0, 800.0)),
-            &JetSelectConfig::default(),
-        )
-        .unwrap();
+        let sel = box_selector(&t);
         let g = JetGroup::Primary;
         let cycle = 0.1;
         let mut checked = 0;

@@ -472,6 +472,16 @@ impl Sequencer {
         Ok(())
     }
 
+    /// The `[[rendezvous.hold]]` of `phase`, if any, against the relative filter now: its
+    /// timeout, the filter's position sigma (none before it runs) and whether that sigma
+    /// meets the hold's `position_sigma`.
+    fn hold_test(&self, phase: usize, know: &Knowledge) -> Option<(f64, Option<f64>, bool)> {
+        let h = self.s.holds.iter().find(|h| h.phase == phase)?;
+        let sigma = know.relative.map(|r| r.2);
+        let ok = sigma.is_some_and(|s| s <= h.max_position_sigma_m);
+        Some((h.timeout_s, sigma, ok))
+    }
+
     /// During the coast before a maneuver that has a `[[rendezvous.hold]]`, re-solve the plan
     /// from that maneuver once, as soon as the relative filter meets the hold's sigma: the
     /// maneuver's time (TPI's elevation-angle search) then comes from the radar-based state
@@ -494,15 +504,9 @@ impl Sequencer {
         if self.refreshed == Some(n) {
             return Ok(());
         }
-        let Some(h) = self.s.holds.iter().find(|h| h.phase == phase) else {
+        let Some((_, Some(sigma), true)) = self.hold_test(phase, know) else {
             return Ok(());
         };
-        let Some(sigma) = know.relative.map(|r| r.2) else {
-            return Ok(());
-        };
-        if sigma > h.max_position_sigma_m {
-            return Ok(());
-        }
         self.refreshed = Some(n);
         let before = self.t_ig(n);
         self.solve(t_s, nav, know, n, None, ev)?;
@@ -823,9 +827,7 @@ impl Sequencer {
         }
         // Holds: relative navigation converged.
         let phase = self.s.phases[self.cur];
-        if let Some(h) = self.s.holds.iter().find(|h| h.phase == phase) {
-            let sigma = know.relative.map(|r| r.2);
-            let ok = sigma.is_some_and(|s| s <= h.max_position_sigma_m);
+        if let Some((timeout_s, sigma, ok)) = self.hold_test(phase, know) {
             if !ok {
                 let since = *self.hold_since_s.get_or_insert_with(|| {
                     ev.push((
@@ -837,7 +839,7 @@ impl Sequencer {
                     ));
                     t_s
                 });
-                if t_s - since < h.timeout_s {
+                if t_s - since < timeout_s {
                     return Ok(());
                 }
                 ev.push(("hold_timeout", format!("{name}: hold timed out, going on")));

@@ -60,7 +60,7 @@ struct SelectorCache {
 /// centre of mass's displacement, m. 1e-4 of the orbiter is 14 kg of propellant; 1 mm of
 /// c.g. against the jets' 12-18 m moment arms changes a translation set's torque balance by
 /// under 1e-4 of its thrust moment.
-pub const SELECTOR_REBUILD: (f64, f64) = (1e-4, 1e-3);
+const SELECTOR_REBUILD: (f64, f64) = (1e-4, 1e-3);
 
 /// Whether mass properties `now` are within [`SELECTOR_REBUILD`] of `built`.
 fn selector_still_valid(built: &MassProperties, now: &MassProperties) -> bool {
