@@ -3,20 +3,17 @@
 //! station keeping, the 9.10 docking phase and, when it hands over, the probe-and-drogue
 //! contact segment), and `rvd check` locates sequence errors.
 //!
-//! The shipped seed does not dock (issue 6): its forward RCS runs dry at the end of docking
-//! phase 1, 39 m from contact, and the law stops firing there (docking outcome
-//! "propellant_depleted"). The test checks every phase up to the docking, the docking's
-//! record and, should a change make the mission reach the contact or dock again, the
-//! contact's record, that first contact is within the seed's limits (part3 section 7) and
-//! that the stack flies its 30 min. Docking itself is checked end to end on
-//! `missions/docking_approach.toml` (`tests/e2e_docking_approach.rs`).
+//! The shipped seed docks (issue 6): the test checks every phase, the docking's record, that
+//! first contact is within the seed's limits (part3 section 7) and that the stack flies its
+//! 30 min. Of seeds 1..12 about half dock (README status); the docking approach alone is
+//! checked end to end on `missions/docking_approach.toml` (`tests/e2e_docking_approach.rs`).
 
 mod common;
 
 use common::{rvd, scratch, summary, text};
 
 #[test]
-fn e2e_skylab_mission_flies_every_phase_into_the_docking() {
+fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
     let dir = scratch("e2e_rendezvous", "skylab");
     let out = dir.to_str().unwrap();
     let o = rvd(&["run", "missions/skylab.toml", "--out", out]);
@@ -75,6 +72,21 @@ fn e2e_skylab_mission_flies_every_phase_into_the_docking() {
     }
     // the phases: contiguous, with per-vehicle figures; the orbiter's altitude is Skylab's
     let phases = s["phases"].as_array().unwrap();
+    // No burn of an earlier phase runs on into the docking phase, whose law fires its own
+    // jets (regression: a station-keeping correction commanded in the last cycle of the
+    // phase ran on under the docking law and fired after its hand-over, stopping the
+    // approach 1.7 m from contact).
+    let docking_start = phases
+        .iter()
+        .find(|p| p["name"] == "docking")
+        .map(|p| p["start_s"].as_f64().unwrap())
+        .expect("a docking phase");
+    for b in burns {
+        if b["t_ignition_s"].as_f64().unwrap() < docking_start {
+            let done = b["t_complete_s"].as_f64().unwrap_or(f64::INFINITY);
+            assert!(done <= docking_start + 1e-6, "{b}");
+        }
+    }
     assert!(phases.len() >= 11, "{}", phases.len());
     // Per phase: start, duration, delta-v and propellant of each vehicle (issue 6).
     for p in phases {
@@ -120,37 +132,17 @@ fn e2e_skylab_mission_flies_every_phase_into_the_docking() {
         hold["peak_momentum_nms"].as_f64().unwrap() < 1000.0,
         "{hold}"
     );
-    // The docking phase either handed over to the contact mechanism, which armed and ended
-    // the attempt with one of the segment's outcomes, or its forward RCS ran dry first: the
-    // law then stops firing (the jets left would fire unbalanced sets and drive the orbiter
-    // off) and the phase ends where it is, near the 150 ft station, with no contact.
+    // The docking phase: phase 1 within the seed's 300 s, then phase 2 hands over to the
+    // contact mechanism, which docks.
     let dock = &r["docking"];
-    let dock_outcome = dock["outcome"].as_str().unwrap();
     println!("skylab docking: {dock}");
+    assert_eq!(dock["outcome"].as_str(), Some("coast_to_contact"), "{dock}");
+    assert_eq!(dock["phase1_within_limit"].as_bool(), Some(true), "{dock}");
     let c = &s["contact"];
+    println!("skylab contact: {c}");
     let outcome = c["outcome"].as_str().unwrap_or("none");
-    if dock_outcome == "propellant_depleted" {
-        let docking = phases.iter().find(|p| p["name"] == "docking").unwrap();
-        let end = docking["range_end_m"].as_f64().unwrap();
-        assert!(end < 400.0, "{docking}");
-        assert!(c.is_null(), "{c}");
-    } else {
-        assert_eq!(dock_outcome, "coast_to_contact", "{dock}");
-        println!("skylab contact: {c}");
-        assert!(
-            [
-                "docked",
-                "missed_capture",
-                "bounced_off",
-                "structural_limit",
-                "timeout"
-            ]
-            .contains(&outcome),
-            "{c}"
-        );
-        assert!(c["ended_at_s"].as_f64().is_some(), "{c}");
-    }
-    if outcome == "docked" {
+    assert_eq!(outcome, "docked", "{c}");
+    {
         // First contact within the seed's limits, then the stack flies its 30 min as one
         // body under the orbiter's DAP (phase "docked") and the run ends.
         const FT: f64 = 0.3048;
@@ -174,19 +166,13 @@ fn e2e_skylab_mission_flies_every_phase_into_the_docking() {
         );
         assert!(st["momentum_residual"].as_f64().unwrap() < 1e-9, "{st}");
         assert_eq!(phases[11]["name"], "docked");
-    } else {
-        // No stack: the run flies on to the mission end.
-        assert!(s.get("stack").is_none_or(|x| x.is_null()), "{s}");
-        assert!((s["sim_time_s"].as_f64().unwrap() - 8.0 * 3600.0).abs() < 1e-6);
     }
     assert_eq!(s["outcome"]["status"], "completed");
     // The quick-look report of the full mission (issue 9): 19 plots, each an SVG image;
     // without a first contact the two contact plots say so instead of drawing it.
     let html = std::fs::read_to_string(dir.join("report/index.html")).unwrap();
     assert!(html.contains("19 plots, "), "report summary line");
-    if outcome == "docked" {
-        assert!(!html.contains("class=\"nodata\""));
-    }
+    assert!(!html.contains("class=\"nodata\""));
     for f in [
         "approach.svg",
         "approach_near.svg",

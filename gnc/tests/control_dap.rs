@@ -530,3 +530,53 @@ fn regress_dap_set_deadbands_rebuilds_the_axis_laws() {
     );
     assert_eq!(*dap.config(), cfg);
 }
+
+/// `set_maneuver_rate` (the radar pointing's slower re-pointing): the next slew keeps under
+/// the new rate plus the rate deadband and takes correspondingly longer; a rate that is not
+/// positive is refused and leaves the configuration as it was.
+#[test]
+fn control_dap_set_maneuver_rate_slows_the_next_slew() {
+    let table = orbiter_jets();
+    let cfg = CoastDapConfig::primary();
+    let mut dap = CoastDap::new(cfg, orbiter_selector()).unwrap();
+    assert!(dap.set_maneuver_rate(0.0).is_err());
+    assert!(dap.set_maneuver_rate(f64::NAN).is_err());
+    assert_eq!(dap.config().maneuver_rate_rad_s, cfg.maneuver_rate_rad_s);
+    let slow = 0.2f64.to_radians();
+    dap.set_maneuver_rate(slow).unwrap();
+    let q0 = UnitQuaternion::from_euler_angles(0.1, 0.2, -0.3);
+    let turn = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, 1.0) * 30f64.to_radians());
+    let target = turn.inverse() * q0;
+    let mut body = RigidBody::orbiter(q0, Vector3::zeros());
+    dap.set_mode(DapMode::Maneuver {
+        waypoints: vec![target],
+    });
+    let mut max_w: f64 = 0.0;
+    let mut done_at = None;
+    fly(
+        &mut dap,
+        &table,
+        &mut body,
+        400.0,
+        |t, b, out| {
+            max_w = max_w.max(b.omega_body.norm());
+            if done_at.is_none() && t > 10.0 && !out.maneuvering {
+                done_at = Some(t);
+            }
+        },
+        false,
+    );
+    let limit = slow + cfg.rate_deadband_rad_s.max();
+    println!(
+        "30 deg slew at 0.2 deg/s: done at {done_at:?} s, max |omega| {:.3} deg/s",
+        max_w.to_degrees()
+    );
+    assert!(
+        max_w <= limit,
+        "{} > {}",
+        max_w.to_degrees(),
+        limit.to_degrees()
+    );
+    // 30 deg at 0.2 deg/s: 150 s of profile, more than the 60 s at the primary 0.5 deg/s.
+    assert!(done_at.expect("slew completes") > 140.0);
+}

@@ -280,3 +280,59 @@ fn bad_docking_ambiguity_gate_not_positive() {
     let d = m.rendezvous.and_then(|r| r.docking).expect("docking");
     assert_eq!(d.ambiguity_gate, 16.81);
 }
+
+#[test]
+fn bad_docking_negative_coast_hold_margin() {
+    let t = edit(
+        "authority_fraction = 0.8",
+        "authority_fraction = 0.8\ncoast_hold_margin = \"-0.3 m\"",
+    );
+    run(
+        &t,
+        want(
+            "\"-0.3 m\"",
+            "rendezvous.docking.coast_hold_margin",
+            "is negative",
+            "coast_hold_margin >= 0",
+        ),
+    );
+}
+
+#[test]
+fn bad_rendezvous_track_rate_not_positive() {
+    let t = edit(
+        "station_keeping = \"30 s\"",
+        "station_keeping = \"30 s\"\ntrack_rate = \"0 deg/s\"",
+    );
+    run(
+        &t,
+        want(
+            "\"0 deg/s\"",
+            "rendezvous.track_rate",
+            "is not positive",
+            "track_rate > 0",
+        ),
+    );
+}
+
+#[test]
+fn regress_docking_coast_hold_margin_and_track_rate_are_read() {
+    let t = edit(
+        "authority_fraction = 0.8",
+        "authority_fraction = 0.8\ncoast_hold_margin = \"1 ft\"",
+    )
+    .replacen(
+        "station_keeping = \"30 s\"",
+        "station_keeping = \"30 s\"\ntrack_rate = \"0.3 deg/s\"",
+        1,
+    );
+    let m = load_mission_str(&t, &mission_path()).unwrap_or_else(|e| panic!("{e}"));
+    let r = m.rendezvous.expect("[rendezvous]");
+    assert!((r.track_rate_rad_s.unwrap() - 0.3f64.to_radians()).abs() < 1e-15);
+    assert!((r.docking.unwrap().coast_hold_margin_m - 0.3048).abs() < 1e-12);
+    // Absent: the group's maneuver rate and no margin.
+    let m = load_mission_str(&GOOD_TEXT, &mission_path()).unwrap_or_else(|e| panic!("{e}"));
+    let r = m.rendezvous.expect("[rendezvous]");
+    assert!(r.track_rate_rad_s.is_none());
+    assert_eq!(r.docking.unwrap().coast_hold_margin_m, 0.0);
+}

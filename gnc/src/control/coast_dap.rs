@@ -403,6 +403,20 @@ impl CoastDap {
         Ok(())
     }
 
+    /// Replace the slew rate of the maneuvers planned from now on (rad/s).
+    ///
+    /// # Errors
+    /// [`GncError::InvalidConfig`] for a rate that is not finite and positive.
+    pub fn set_maneuver_rate(&mut self, maneuver_rate_rad_s: f64) -> Result<(), GncError> {
+        let cfg = CoastDapConfig {
+            maneuver_rate_rad_s,
+            ..self.cfg
+        };
+        cfg.validate()?;
+        self.cfg = cfg;
+        Ok(())
+    }
+
     /// Replace the jet selector (after a mass-property update).
     pub fn set_selector(&mut self, selector: JetSelector) {
         self.laws = Self::laws(&self.cfg, &selector);

@@ -35,7 +35,7 @@ use crate::control::jet_select::AxisFiring;
 use crate::error::{check_finite, check_finite_vec};
 use crate::nav::docking::DockingSolution;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use phase_plane::{dv_of_firing, firing_for_dv};
+use phase_plane::{dv_of_firing, firing_for_dv, frame_accel, port_dv_for_cycle};
 use phase1::{Phase1Config, Phase1Errors};
 use phase2::{Phase2Config, Phase2State};
 use roll::{AttitudeAxisConfig, attitude_axis_firing};
@@ -536,17 +536,13 @@ impl DockingLaw {
                 reference.omega_ref_body_radps = r_pb * err1.omega_ref_port_radps;
                 if phase != DockingPhase::Align {
                     // LCS accelerations: the port-axis authority seen along each LCS axis.
-                    let a_l = Vector3::from_fn(|k, _| {
-                        let row = err1.r_port_to_lcs.row(k);
-                        1.0 / (0..3)
-                            .map(|j| row[j].abs() / auth.translation_mps2[j])
-                            .sum::<f64>()
-                    });
+                    let a_l = frame_accel(&err1.r_port_to_lcs, &auth.translation_mps2);
                     let (regions, dv_l) =
                         phase1::phase1_translation(&err1, &a_l, &cfg.phase1, &mut self.inside1);
                     t_regions = regions;
                     // The error is position minus goal: the velocity change acts on the c.g.
-                    let dv_p = err1.r_port_to_lcs.transpose() * dv_l;
+                    let dv_p =
+                        port_dv_for_cycle(&err1.r_port_to_lcs, &dv_l, &auth.translation_mps2, cyc);
                     for k in 0..3 {
                         trans[k] = firing_for_dv(dv_p[k], auth.translation_mps2[k], min_on, cyc);
                     }
@@ -592,7 +588,7 @@ impl DockingLaw {
                     t_regions[j + 1] = r;
                     dv_t[j + 1] = dv;
                 }
-                let dv_p = m_p.transpose() * dv_t;
+                let dv_p = port_dv_for_cycle(&m_p, &dv_t, &auth.translation_mps2, cyc);
                 for k in 0..3 {
                     // Lateral c.g. minimum impulse raised to the probe's (7.8: "x5").
                     let ratio = if k == 0 {

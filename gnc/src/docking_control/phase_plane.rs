@@ -21,6 +21,7 @@
 
 use crate::GncError;
 use crate::control::jet_select::AxisFiring;
+use nalgebra::{Matrix3, Vector3};
 
 const ROUTINE: &str = "docking_control::phase_plane";
 
@@ -233,6 +234,50 @@ pub fn firing_for_dv(dv: f64, a: f64, min_on_s: f64, cycle_s: f64) -> AxisFiring
     }
 }
 
+/// Jet acceleration along each axis of a frame F (m/s^2) when the port-axis jets of
+/// accelerations `a_port` fire together to push along it: `1 / sum_j |R_jk| / a_j`, with
+/// `r_port_to_f` the port-to-F rotation (`v_f = R v_port`).
+#[must_use]
+pub fn frame_accel(r_port_to_f: &Matrix3<f64>, a_port: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::from_fn(|k, _| {
+        let row = r_port_to_f.row(k);
+        1.0 / (0..3).map(|j| row[j].abs() / a_port[j]).sum::<f64>()
+    })
+}
+
+/// The velocity change `dv_f` wanted along the axes of frame F (m/s, each axis's own law,
+/// not limited to a cycle) as port-axis velocity changes that one cycle of `cycle_s` can
+/// give, in the same direction \[RECON\]: each F axis is first limited to what its jets give
+/// in a cycle ([`frame_accel`] times the cycle), then, rotated to port axes, the whole
+/// vector is scaled down until no port axis needs more than the cycle. Limiting each port
+/// axis on its own would turn the direction: a range-axis braking request of 1 m/s with
+/// the port axis 5 deg off the range axis asks the lateral port axis for 0.09 m/s, and a
+/// full cycle on both port axes fires a sideways push as large as the braking one (the
+/// Skylab docking's Phase 1 lateral chatter).
+#[must_use]
+pub fn port_dv_for_cycle(
+    r_port_to_f: &Matrix3<f64>,
+    dv_f: &Vector3<f64>,
+    a_port: &Vector3<f64>,
+    cycle_s: f64,
+) -> Vector3<f64> {
+    let a_f = frame_accel(r_port_to_f, a_port);
+    let capped = Vector3::from_fn(|k, _| {
+        let cap = a_f[k] * cycle_s;
+        if cap.is_finite() && cap > 0.0 {
+            dv_f[k].clamp(-cap, cap)
+        } else {
+            dv_f[k]
+        }
+    });
+    let dv_p = r_port_to_f.transpose() * capped;
+    let scale = (0..3)
+        .filter(|&k| dv_p[k] != 0.0 && a_port[k] > 0.0)
+        .map(|k| a_port[k] * cycle_s / dv_p[k].abs())
+        .fold(1.0, f64::min);
+    dv_p * scale
+}
+
 /// The signed velocity change a firing delivers with acceleration `a`.
 #[must_use]
 pub fn dv_of_firing(f: &AxisFiring, a: f64) -> f64 {
@@ -244,6 +289,47 @@ mod tests {
     use super::*;
 
     const A: f64 = 0.2;
+
+    /// A range request of 1 m/s with the port axis 5 deg off the range axis: one cycle's
+    /// firing keeps the request's direction (the lateral port axis gets tan 5 deg of the
+    /// axial one), and no port axis is asked for more than a cycle gives.
+    #[test]
+    fn regress_cycle_limit_keeps_the_direction_of_a_tilted_range_request() {
+        let tilt = 5f64.to_radians();
+        // Port to F: a rotation of `tilt` about port z (F x is 5 deg from port x).
+        let r = Matrix3::new(
+            tilt.cos(),
+            tilt.sin(),
+            0.0,
+            -tilt.sin(),
+            tilt.cos(),
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        let a = Vector3::new(0.03, 0.04, 0.04);
+        let cycle = 0.2;
+        let dv = port_dv_for_cycle(&r, &Vector3::new(-1.0, 0.0, 0.0), &a, cycle);
+        for k in 0..3 {
+            assert!(dv[k].abs() <= a[k] * cycle * (1.0 + 1e-12), "{dv:?}");
+        }
+        // Back in F the firing is along -x only.
+        let f = r * dv;
+        assert!(
+            f.x < 0.0 && f.y.abs() < 1e-12 * f.x.abs() && f.z == 0.0,
+            "{f:?}"
+        );
+        assert!(((dv.y / dv.x).abs() - tilt.tan()).abs() < 1e-12);
+        // Limiting each port axis on its own (the old way) gives both a full cycle.
+        let naive = r.transpose() * Vector3::new(-1.0, 0.0, 0.0);
+        let naive_y = naive.y.signum() * (a.y * cycle).min(naive.y.abs());
+        assert!((naive_y / dv.x).abs() > 5.0 * tilt.tan());
+        // A request one cycle can give passes unchanged.
+        let small = Vector3::new(-0.002, 0.001, 0.0);
+        let dv = port_dv_for_cycle(&r, &small, &a, cycle);
+        assert!((r * dv - small).norm() < 1e-15);
+    }
 
     #[test]
     fn regions_of_the_plane() {

@@ -104,6 +104,9 @@ pub struct RendezvousSection {
     /// While pointing, re-point when the line of sight has moved this far from the
     /// boresight (default 5 deg).
     pub track_retarget: Option<Located<Quantity<Angle>>>,
+    /// Slew rate of the radar pointing's re-pointing (default: the jet group's
+    /// `maneuver_rate`).
+    pub track_rate: Option<Located<Quantity<AngularRate>>>,
     /// Jet group of the radar pointing (default: `jets`).
     pub track_jets: Option<Located<JetGroupName>>,
     /// Side of the orbit plane the body +y axis (the wing) faces while pointing (default
@@ -184,4 +187,8 @@ pub struct DockingSpec {
     pub coast_jets: Option<Located<JetGroupName>>,
     /// Rate deadband of that hold, every axis (default: the group's `[control]` one).
     pub coast_rate_deadband: Option<Located<Quantity<AngularRate>>>,
+    /// The coast's rate hold ends when the contact predicted from the hand-over is this
+    /// far ahead (probe distance at the estimated closing speed; default 0 m: at the
+    /// predicted contact).
+    pub coast_hold_margin: Option<Located<Quantity<Length>>>,
 }

@@ -186,6 +186,13 @@ pub(crate) fn docking(
             coast_distance_m,
             false,
         )?,
+        coast_hold_margin_m: quantity(
+            src,
+            &d.coast_hold_margin,
+            &key("coast_hold_margin"),
+            0.0,
+            true,
+        )?,
         probe_deadband_m: quantity(
             src,
             &d.probe_deadband,

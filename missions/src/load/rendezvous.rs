@@ -450,6 +450,16 @@ pub(crate) fn rendezvous(
             5f64.to_radians(),
             false,
         )?,
+        track_rate_rad_s: match &r.track_rate {
+            Some(_) => Some(quantity(
+                src,
+                &r.track_rate,
+                &format!("{K}.track_rate"),
+                0.0,
+                false,
+            )?),
+            None => None,
+        },
         docking: match (&r.docking, has_docking) {
             (Some(d), _) => Some(super::docking::docking(src, d, vehicles, target)?),
             (None, true) => {

@@ -79,6 +79,8 @@ pub struct RendezvousSettings {
     pub track_range_m: Option<f64>,
     /// Re-point when the estimated line of sight is this far off the boresight, rad.
     pub track_retarget_rad: f64,
+    /// Slew rate of the re-pointing, rad/s; `None`: the jet group's maneuver rate.
+    pub track_rate_rad_s: Option<f64>,
     /// Jets of the radar pointing.
     pub track_jets: JetGroup,
     /// The radar pointing puts body +y on the positive orbit normal (`track_wing =
@@ -142,6 +144,8 @@ pub struct DockingSettings {
     /// distance reaches this (at most `coast_distance`; the contact segment takes over by
     /// geometry), m.
     pub handover_distance_m: f64,
+    /// The coast rate hold ends with the predicted contact this far ahead, m.
+    pub coast_hold_margin_m: f64,
     /// Phase 2 probe lateral deadband (seed 1 ft, 7.8), m.
     pub probe_deadband_m: f64,
     /// Inner (hysteresis) probe deadband, m.

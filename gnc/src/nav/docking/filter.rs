@@ -21,6 +21,10 @@
 //!   rotation, and an acceleration noise that grows with speed (`accel_per_speed_ps` times
 //!   |v|) above a floor (differential gravity is not modelled).
 //!
+//! The velocity starts at zero with `initial_velocity_sigma_mps`, or from a
+//! [`VelocityPrior`] (another onboard estimate: the rendezvous relative filter at the
+//! hand-over) when one is set before the first solution.
+//!
 //! Its output is given back in the law's terms (`r_S`, its body-axes derivative, M), so the
 //! law's geometry (`RelativeGeometry::new`) recovers the filtered T-frame velocity exactly.
 //! A cycle without a solution propagates only.
@@ -47,7 +51,7 @@ pub struct DockingFilterConfig {
     pub attitude_time_constant_s: f64,
     /// Floor of the measurement 1-sigma per axis, m.
     pub min_sigma_m: f64,
-    /// Initial velocity 1-sigma, m/s.
+    /// Initial velocity 1-sigma, m/s (without a [`VelocityPrior`]).
     pub initial_velocity_sigma_mps: f64,
     /// Innovation gate: a solution whose normalised squared position innovation exceeds
     /// this is rejected (chi-square, 3 degrees of freedom; 16.27 is the 0.999 quantile).
@@ -169,11 +173,24 @@ struct State {
     b_body: Vector3<f64>,
 }
 
+/// A velocity for the filter's first state, from another onboard estimate (the rendezvous
+/// relative filter at the hand-over to docking) \[RECON\].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityPrior {
+    /// Chaser c.g. velocity relative to the target as seen in the target frame T, resolved
+    /// in chaser body axes, m/s (the filter turns it into T axes with the first solution's
+    /// relative attitude M).
+    pub v_cg_body_mps: Vector3<f64>,
+    /// Its 1-sigma per axis, m/s.
+    pub sigma_mps: f64,
+}
+
 /// The docking filter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DockingFilter {
     cfg: DockingFilterConfig,
     s: Option<State>,
+    prior: Option<VelocityPrior>,
 }
 
 fn orthonormalize(m: &Matrix3<f64>) -> Matrix3<f64> {
@@ -200,7 +217,35 @@ impl DockingFilter {
     /// [`GncError::NavConfig`] for a bad configuration.
     pub fn try_new(cfg: DockingFilterConfig) -> Result<Self, GncError> {
         cfg.validate()?;
-        Ok(Self { cfg, s: None })
+        Ok(Self {
+            cfg,
+            s: None,
+            prior: None,
+        })
+    }
+
+    /// Start the velocity from `prior` instead of zero with
+    /// [`DockingFilterConfig::initial_velocity_sigma_mps`] when the first solution arrives
+    /// (ignored once the filter has a state). At the docking range the solution's own
+    /// position noise (its range error grows as the range squared: about 13 m at 300 m for
+    /// the seed's layout) would otherwise be read as a velocity of a metre per second for
+    /// the first tens of seconds, and the law would fly it \[RECON\].
+    ///
+    /// # Errors
+    /// [`GncError::NonFiniteInput`] for a NaN velocity; [`GncError::NavConfig`] for a
+    /// sigma that is not finite and positive.
+    pub fn set_velocity_prior(&mut self, prior: VelocityPrior) -> Result<(), GncError> {
+        check_finite_vec(ROUTINE, "v_cg_body_mps", &prior.v_cg_body_mps)?;
+        if !(prior.sigma_mps.is_finite() && prior.sigma_mps > 0.0) {
+            return Err(GncError::NavConfig {
+                routine: ROUTINE,
+                name: "velocity prior sigma_mps",
+                value: prior.sigma_mps,
+                reason: "must be finite and positive",
+            });
+        }
+        self.prior = Some(prior);
+        Ok(())
     }
 
     /// The configuration.
@@ -247,11 +292,18 @@ impl DockingFilter {
                 let mut p = Matrix6::zeros();
                 let var0 = sol.r_hatch_body_m.norm_squared() * 1e-2 + cfg.min_sigma_m.powi(2);
                 p.fixed_view_mut::<3, 3>(0, 0).fill_diagonal(var0);
-                p.fixed_view_mut::<3, 3>(3, 3)
-                    .fill_diagonal(cfg.initial_velocity_sigma_mps.powi(2));
+                // The prior's velocity in T; its sigma widened by the first solution's
+                // attitude uncertainty (0.1 rad, as `att_var_rad2` below) times its speed.
+                let (v0, sig_v) =
+                    self.prior
+                        .map_or((Vector3::zeros(), cfg.initial_velocity_sigma_mps), |pr| {
+                            let v = m * pr.v_cg_body_mps;
+                            (v, pr.sigma_mps.hypot(0.1 * v.norm()))
+                        });
+                p.fixed_view_mut::<3, 3>(3, 3).fill_diagonal(sig_v.powi(2));
                 State {
                     t_s,
-                    x: Vector6::new(c.x, c.y, c.z, 0.0, 0.0, 0.0),
+                    x: Vector6::new(c.x, c.y, c.z, v0.x, v0.y, v0.z),
                     p,
                     m,
                     att_var_rad2: 1e-2,
@@ -478,6 +530,78 @@ mod tests {
             e.sigma_v_t_mps
         );
         assert!(dv < 0.01, "{dv}");
+    }
+
+    /// At 300 m the solution's axial noise is metres: started from rest with 1 m/s, the
+    /// filter reads it as a velocity of tens of cm/s within seconds; started from the
+    /// hand-over's velocity (the rendezvous filter's, a few cm/s sigma) it stays there.
+    #[test]
+    fn regress_velocity_prior_keeps_the_far_start_from_reading_noise_as_speed() {
+        let lever = Vector3::new(0.0, 0.0, -3.0);
+        // Body to T: a 90 deg turn about z, so that the prior is rotated by M.
+        let m =
+            *Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2).matrix();
+        let v_true_t = Vector3::new(0.02, 0.0, 0.0);
+        let run = |prior: Option<VelocityPrior>| {
+            let mut f = DockingFilter::try_new(DockingFilterConfig::default()).unwrap();
+            if let Some(p) = prior {
+                f.set_velocity_prior(p).unwrap();
+            }
+            let mut g = SplitMix64::new(9);
+            let mut worst: f64 = 0.0;
+            let mut first = None;
+            for k in 0..100 {
+                let t = 0.2 * f64::from(k);
+                let c = Vector3::new(-300.0, 5.0, 3.0) + v_true_t * t;
+                let r_s = -(m.transpose() * c) - lever;
+                let noisy = r_s + Vector3::new(g.normal(), g.normal(), g.normal() * 4.0) * 3.0;
+                let e = f
+                    .step(
+                        t,
+                        &Vector3::zeros(),
+                        &Vector3::zeros(),
+                        &lever,
+                        Some(&solution(t, noisy, m, 12.0)),
+                    )
+                    .unwrap()
+                    .unwrap();
+                first.get_or_insert(e.v_cg_t_mps);
+                worst = worst.max((e.v_cg_t_mps - v_true_t).norm());
+            }
+            (first.unwrap(), worst)
+        };
+        let (_, worst_rest) = run(None);
+        // The prior in body axes: v_t = M v_body.
+        let v_body = m.transpose() * v_true_t;
+        let (first, worst_prior) = run(Some(VelocityPrior {
+            v_cg_body_mps: v_body,
+            sigma_mps: 0.01,
+        }));
+        assert!((first - v_true_t).norm() < 0.01, "{first:?}");
+        assert!(worst_prior < 0.05, "{worst_prior}");
+        assert!(
+            worst_rest > 4.0 * worst_prior,
+            "{worst_rest} vs {worst_prior}"
+        );
+    }
+
+    #[test]
+    fn velocity_prior_rejects_nan_and_bad_sigma() {
+        let mut f = DockingFilter::try_new(DockingFilterConfig::default()).unwrap();
+        let bad = |v: Vector3<f64>, s: f64| VelocityPrior {
+            v_cg_body_mps: v,
+            sigma_mps: s,
+        };
+        assert!(
+            f.set_velocity_prior(bad(Vector3::new(f64::NAN, 0.0, 0.0), 0.1))
+                .is_err()
+        );
+        assert!(f.set_velocity_prior(bad(Vector3::zeros(), 0.0)).is_err());
+        assert!(
+            f.set_velocity_prior(bad(Vector3::zeros(), f64::INFINITY))
+                .is_err()
+        );
+        assert!(f.set_velocity_prior(bad(Vector3::zeros(), 0.02)).is_ok());
     }
 
     #[test]

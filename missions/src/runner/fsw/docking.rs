@@ -18,7 +18,7 @@
 //! and the sensor is no longer read; the contact segment, `runner::contact`, takes over by
 //! geometry (the event says whether the closing speed is in the band); during the coast the coast DAP holds the body rate at the target frame's
 //! estimated rate with the `coast_jets` (no translation) until the contact predicted from the
-//! hand-over, then free drift ("docking_coast_hold_end"),
+//! hand-over is `coast_hold_margin` ahead, then free drift ("docking_coast_hold_end"),
 //! "docking_phase1_late" when Phase 1 misses its time limit and "docking_timeout" when the
 //! phase ends without contact.
 
@@ -281,18 +281,20 @@ impl DockingRun {
             if self.hold_ended {
                 return Ok(false);
             }
-            // The coast rate hold ends at the contact predicted from the hand-over (the
-            // probe distance then at the estimated closing speed): once in contact the
-            // mechanism holds the vehicles together, and the hold's pulses fired into it
-            // (primary roll pairs through capture and retraction, seeds 2, 3, 6 of the sweep
-            // in the report of issue 6). The DAP is set to free drift.
+            // The coast rate hold ends `coast_hold_margin` before the contact predicted from
+            // the hand-over (the probe distance then at the estimated closing speed): once
+            // in contact the mechanism holds the vehicles together, and the hold's pulses
+            // fired into it (primary roll pairs through capture and retraction, seeds 2, 3,
+            // 6 of the sweep in the report of issue 6; a pitch pair pushing the probe out
+            // of the drogue 2 s after a first contact that came 2 s before the prediction,
+            // Skylab seed 21). The DAP is set to free drift.
             let since_handover = since - self.report.coast_after_s.unwrap_or(since);
             let closing = self
                 .report
                 .closing_speed_estimate_m_s
                 .unwrap_or(0.0)
                 .max(0.0);
-            if self.last_probe_distance_m - closing * since_handover <= 0.0 {
+            if self.last_probe_distance_m - closing * since_handover <= self.s.coast_hold_margin_m {
                 self.hold_ended = true;
                 let off = [AxisFiring::OFF; 3];
                 ctl.fire_direct(model, t, self.s.coast_jets, &off, &off, self.s.cycle_s)?;

@@ -22,7 +22,9 @@ use super::telemetry::reason_key;
 use crate::error::MissionError;
 use gnc::io::{DockingSensorFrame, DockingSensorMount};
 use gnc::nav::RejectReason;
-use gnc::nav::docking::filter::{DockingEstimate, DockingFilter, DockingFilterConfig};
+use gnc::nav::docking::filter::{
+    DockingEstimate, DockingFilter, DockingFilterConfig, VelocityPrior,
+};
 use gnc::nav::docking::{DockingNav, DockingNavConfig, DockingSolution};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -144,6 +146,30 @@ impl DockingNavChannel {
             last_raw: None,
             estimate: None,
         })
+    }
+
+    /// Whether the docking filter still waits for its first solution.
+    pub fn awaiting_first_solution(&self) -> bool {
+        !self.filter.initialized()
+    }
+
+    /// The velocity the docking filter starts from (see
+    /// `gnc::nav::docking::filter::DockingFilter::set_velocity_prior`).
+    ///
+    /// # Errors
+    /// [`MissionError::Control`] for a non-finite velocity or a bad sigma.
+    pub fn set_velocity_prior(
+        &mut self,
+        t_s: f64,
+        prior: VelocityPrior,
+    ) -> Result<(), MissionError> {
+        self.filter
+            .set_velocity_prior(prior)
+            .map_err(|source| MissionError::Control {
+                t_s,
+                what: "docking filter".into(),
+                source,
+            })
     }
 
     /// Solve one frame and run the filter (`omega_body`: gyro rate; `dv_body`: sensed

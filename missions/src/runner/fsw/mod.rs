@@ -62,6 +62,7 @@ pub use telemetry::{
 use super::{Recorder, VehicleSim};
 use crate::error::MissionError;
 use crate::model::{INITIAL_ERROR_STREAM, Mission, NavigationMode, NavigationSettings, Role};
+use gnc::nav::docking::filter::VelocityPrior;
 use gnc::nav::powered::InertialState;
 use gnc::nav::relative::{RelativeEstimate, VehicleState};
 use inertial::InertialNav;
@@ -124,6 +125,10 @@ pub struct Fsw {
     docking_nav: Option<docking_nav::DockingNavChannel>,
     /// This cycle's docking-navigation solution, for the docking phase.
     docking_fresh: Option<gnc::nav::docking::DockingSolution>,
+    /// The target holds an LVLH attitude (mission file): its docking frame turns with the
+    /// LVLH frame, so the relative filter's LVLH-frame velocity is the docking filter's
+    /// T-frame velocity; otherwise (inertial hold or none) the inertial relative velocity.
+    target_turns_with_lvlh: bool,
     /// Truth harness: |error| and estimated range of the last docking solution, m.
     docking_nav_error: Option<(f64, f64)>,
     /// Sensed velocity change since the last docking frame, ECI, m/s.
@@ -346,6 +351,12 @@ impl Fsw {
             aim_checks: Vec::new(),
             docking_nav,
             docking_fresh: None,
+            target_turns_with_lvlh: target.is_some_and(|ti| {
+                mission.vehicles.iter().any(|mv| {
+                    mv.name == vehicles[ti].name
+                        && mv.attitude_hold == Some(crate::model::AttitudeHoldMode::Lvlh)
+                })
+            }),
             docking_nav_error: None,
             docking_dv_eci: Vector3::zeros(),
             orbit,
@@ -709,6 +720,30 @@ impl Fsw {
             .as_ref()
             .and_then(|q| q.docking.as_ref())
             .is_some_and(|d| d.frame_due(t));
+        // The hand-over: the docking filter starts from the relative filter's velocity (its
+        // 1-sigma, floored at 1 cm/s) rather than from rest with 1 m/s.
+        let prior = if due
+            && self
+                .docking_nav
+                .as_ref()
+                .is_some_and(|c| c.awaiting_first_solution())
+        {
+            let q = self.inertial.state().q_eci_to_body;
+            self.estimate(truth).map(|(e, _)| {
+                let v_eci = if self.target_turns_with_lvlh {
+                    Lvlh::new(e.target.r_eci_m, e.target.v_eci_mps).rotation_lvlh_to_eci()
+                        * e.v_rel_lvlh_mps
+                } else {
+                    e.v_rel_eci_mps
+                };
+                VelocityPrior {
+                    v_cg_body_mps: q * v_eci,
+                    sigma_mps: e.sigma_v_rel_lvlh_mps.max().max(0.01),
+                }
+            })
+        } else {
+            None
+        };
         let (Some(chan), Some(ti), true) = (self.docking_nav.as_mut(), self.target, due) else {
             return Ok(());
         };
@@ -735,6 +770,9 @@ impl Fsw {
             .as_ref()
             .map_or(com_o, |c| c.com_body_m(o.model));
         let lever = port_o.position_body_m - com_fsw;
+        if let Some(p) = prior {
+            chan.set_velocity_prior(t.secs(), p)?;
+        }
         let sol = chan.process(&frame, &sensed.omega_body, &dv_body, &lever)?;
         // Truth harness: r_S = target port - orbiter port, orbiter body axes.
         let point = |s: &sim::body::RigidState, com: &Vector3<f64>, p: &Vector3<f64>| {

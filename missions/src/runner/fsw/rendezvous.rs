@@ -692,7 +692,13 @@ impl Sequencer {
         };
         let first = self.pointing.is_none();
         self.pointing = Some(los_lvlh);
-        ctl.lvlh_hold(model, t, self.s.track_jets, q_lvlh_to_body)?;
+        ctl.lvlh_hold(
+            model,
+            t,
+            self.s.track_jets,
+            q_lvlh_to_body,
+            self.s.track_rate_rad_s,
+        )?;
         if first {
             ev.push((
                 "radar_pointing",
@@ -738,7 +744,7 @@ impl Sequencer {
                 DockedHold::Lvlh => {
                     let q =
                         nav.q_eci_to_body * q_eci_to_lvlh(&nav.r_eci_m, &nav.v_eci_mps).inverse();
-                    ctl.lvlh_hold(model, t, self.s.jets, q)?;
+                    ctl.lvlh_hold(model, t, self.s.jets, q, None)?;
                 }
                 DockedHold::Inertial => {
                     ctl.attitude_hold(model, t, self.s.jets, nav.q_eci_to_body)?
@@ -957,7 +963,10 @@ impl Sequencer {
                 .braking
                 .cycle(&p, active)
                 .map_err(err(t_s, "braking"))?;
-            if out.phase == BrakingPhase::Complete && !active {
+            // A phase ends with no burn open or just commanded (the next phase's jets
+            // would otherwise inherit it: a station-keeping correction commanded in the
+            // last cycle ran on under the docking law and fired after its hand-over).
+            if out.phase == BrakingPhase::Complete && !active && out.command.is_none() {
                 self.done = true;
                 self.done_at_s = t_s;
             }
@@ -967,7 +976,10 @@ impl Sequencer {
                 .keeper
                 .cycle(&p, active)
                 .map_err(err(t_s, "station keeping"))?;
-            if t_s - self.phase_start.map_or(t_s, |s| s.0) >= self.s.station_keeping_s && !active {
+            if t_s - self.phase_start.map_or(t_s, |s| s.0) >= self.s.station_keeping_s
+                && !active
+                && out.command.is_none()
+            {
                 self.done = true;
                 self.done_at_s = t_s;
             }

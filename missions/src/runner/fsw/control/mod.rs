@@ -234,8 +234,16 @@ impl Control {
         t: SimTime,
         jets: JetGroup,
         q_lvlh_to_body: UnitQuaternion<f64>,
+        maneuver_rate_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
-        self.set_mode(model, t, jets, DapMode::LvlhHold { q_lvlh_to_body })
+        self.set_mode_with(
+            model,
+            t,
+            jets,
+            DapMode::LvlhHold { q_lvlh_to_body },
+            None,
+            maneuver_rate_rad_s,
+        )
     }
 
     /// Hold an inertial attitude (the docked stack's hold).
@@ -344,7 +352,7 @@ impl Control {
         rate_deadband_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
         let mode = DapMode::InertialRateHold { omega_body };
-        self.set_mode_with_rate_deadband(model, t, group, mode, rate_deadband_rad_s)
+        self.set_mode_with(model, t, group, mode, rate_deadband_rad_s, None)
     }
 
     /// The direct firings of this cycle ([`Self::fire_direct`]), once.
@@ -416,18 +424,20 @@ impl Control {
         group: JetGroup,
         mode: DapMode,
     ) -> Result<(), MissionError> {
-        self.set_mode_with_rate_deadband(model, t, group, mode, None)
+        self.set_mode_with(model, t, group, mode, None, None)
     }
 
-    /// [`Self::set_mode`] on the group's configured deadbands, with the rate deadband of
-    /// every axis replaced by `rate_deadband_rad_s` if given (until the next mode change).
-    fn set_mode_with_rate_deadband(
+    /// [`Self::set_mode`] on the group's configured deadbands and maneuver rate, with the
+    /// rate deadband of every axis replaced by `rate_deadband_rad_s` and the slew rate by
+    /// `maneuver_rate_rad_s` if given (until the next mode change).
+    fn set_mode_with(
         &mut self,
         model: &VehicleModel,
         t: SimTime,
         group: JetGroup,
         mode: DapMode,
         rate_deadband_rad_s: Option<f64>,
+        maneuver_rate_rad_s: Option<f64>,
     ) -> Result<(), MissionError> {
         self.group = group;
         self.hold_converged = false;
@@ -440,6 +450,11 @@ impl Control {
         {
             dap.set_deadbands(cfg.attitude_deadband_rad, rate)
                 .map_err(control_err(t.secs(), "coast DAP deadbands"))?;
+        }
+        let slew = maneuver_rate_rad_s.unwrap_or(cfg.maneuver_rate_rad_s);
+        if dap.config().maneuver_rate_rad_s != slew {
+            dap.set_maneuver_rate(slew)
+                .map_err(control_err(t.secs(), "coast DAP maneuver rate"))?;
         }
         dap.set_mode(mode);
         if !self.dap_active {
