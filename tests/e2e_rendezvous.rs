@@ -296,3 +296,45 @@ fn regress_late_tpi_search_is_flown_at_a_time_it_was_solved_for() {
     // the insertion plan, 7 maneuver re-solves, 2 refreshes and the late TPI's
     assert!(r["plans"].as_u64().unwrap() >= 11, "{r}");
 }
+
+/// The second mission (issue 6: another target orbit, insertion phase angle and vehicle
+/// loading, a new file and no per-mission code) docks on its shipped seed, with first
+/// contact inside the seed's limits.
+#[test]
+fn e2e_second_mission_docks_in_another_orbit() {
+    let dir = scratch("e2e_rendezvous", "skylab_28deg");
+    let out = dir.to_str().unwrap();
+    let o = rvd(&[
+        "run",
+        "missions/skylab_28deg.toml",
+        "--out",
+        out,
+        "--no-report",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&dir);
+    // The loading reached the vehicle: the OMS pods start at 8,000 kg, not the file's 10,830.
+    let orbiter = s["vehicles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["name"] == "orbiter")
+        .unwrap();
+    for t in orbiter["tanks"].as_array().unwrap() {
+        if t["name"].as_str().unwrap().starts_with("oms_") {
+            assert_eq!(t["initial_kg"].as_f64(), Some(8000.0), "{t}");
+        }
+    }
+    let c = &s["contact"];
+    println!("skylab_28deg contact: {c}");
+    assert_eq!(c["outcome"].as_str(), Some("docked"), "{c}");
+    const FT: f64 = 0.3048;
+    let closing = c["closing_speed_m_s"].as_f64().unwrap() / FT;
+    assert!((0.05..=0.1).contains(&closing), "closing {closing} ft/s");
+    assert!(c["lateral_miss_m"].as_f64().unwrap() / FT <= 1.0, "{c}");
+    for m in &c["misalignment_deg"].as_array().unwrap()[..2] {
+        assert!(m.as_f64().unwrap().abs() <= 2.0, "{c}");
+    }
+    assert!(c["roll_deg"].as_f64().unwrap().abs() <= 2.0, "{c}");
+    assert_eq!(s["outcome"]["status"], "completed");
+}
