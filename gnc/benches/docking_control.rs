@@ -29,6 +29,7 @@ fn input(t_s: f64, r_hatch_body_m: Vector3<f64>) -> DockingLawInput {
         },
         proceed_to_contact: true,
         omega_target_body_radps: Vector3::zeros(),
+        tidal_accel_body_mps2: Vector3::zeros(),
     }
 }
 

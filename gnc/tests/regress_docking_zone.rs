@@ -54,6 +54,7 @@ fn input(
         },
         proceed_to_contact: true,
         omega_target_body_radps: w_t,
+        tidal_accel_body_mps2: Vector3::zeros(),
     }
 }
 

@@ -326,6 +326,7 @@ fn run(
             authority: veh.authority,
             proceed_to_contact: true,
             omega_target_body_radps: Vector3::zeros(),
+            tidal_accel_body_mps2: Vector3::zeros(),
         };
         let cmd = law.update(&input).unwrap();
         let tel = cmd.telemetry;
@@ -531,6 +532,7 @@ fn seed_translation_waits_for_attitude_alignment() {
                 authority: veh.authority,
                 proceed_to_contact: false,
                 omega_target_body_radps: Vector3::zeros(),
+                tidal_accel_body_mps2: Vector3::zeros(),
             })
             .unwrap();
         let worst = cmd.telemetry.phase1.att_err_port_rad.abs().max();
@@ -569,6 +571,7 @@ fn good_input() -> DockingLawInput {
         },
         proceed_to_contact: false,
         omega_target_body_radps: Vector3::zeros(),
+        tidal_accel_body_mps2: Vector3::zeros(),
     }
 }
 

@@ -243,6 +243,12 @@ pub struct DockingLawInput {
     /// which the rate-limiting zone's rotation logic nulls the body rate to
     /// ([`phase2::zone_lateral_dv`]).
     pub omega_target_body_radps: Vector3<f64>,
+    /// The c.g.'s gravity-gradient acceleration relative to the target frame, body axes,
+    /// m/s^2 (from navigation's relative position: for a target holding an LVLH attitude
+    /// the Clohessy-Wiltshire `(3 n^2 x, 0, -n^2 z)` of the target's LVLH frame; zero
+    /// neglects it). With the Coriolis term of `omega_target_body_radps` it is the drift the
+    /// rate-limiting zone aims the coast against ([`phase2::zone_lateral_dv`]) \[RECON\].
+    pub tidal_accel_body_mps2: Vector3<f64>,
 }
 
 impl DockingLawInput {
@@ -273,6 +279,7 @@ impl DockingLawInput {
             authority,
             proceed_to_contact,
             omega_target_body_radps: Vector3::zeros(),
+            tidal_accel_body_mps2: Vector3::zeros(),
         })
     }
 }
@@ -466,6 +473,11 @@ impl DockingLaw {
             "omega_target_body_radps",
             &input.omega_target_body_radps,
         )?;
+        check_finite_vec(
+            ROUTINE,
+            "tidal_accel_body_mps2",
+            &input.tidal_accel_body_mps2,
+        )?;
         let cfg = self.cfg;
         let geom = RelativeGeometry::new(
             &cfg.port,
@@ -570,10 +582,17 @@ impl DockingLaw {
                 let a_probe = [l * auth.rotation_radps2.z, l * auth.rotation_radps2.y];
                 let a_lat = [auth.translation_mps2.y, auth.translation_mps2.z];
                 let in_zone = st2.range_m <= cfg.phase2.coast_distance_m + cfg.phase2.zone_margin_m;
+                // The coast's acceleration relative to the TCS: the Coriolis term of the
+                // target frame's rotation (the filter's estimate) and the gravity gradient
+                // (the executive's), TCS y and z.
+                let to_t = |v_body: &Vector3<f64>| m_p * (cfg.port.r_body_to_port * v_body);
+                let w_t = to_t(&input.omega_target_body_radps);
+                let a_t = -2.0 * w_t.cross(&geom.v_cg_t_mps) + to_t(&input.tidal_accel_body_mps2);
+                let a_coast = [a_t.y, a_t.z];
                 for j in 0..2 {
                     if in_zone {
                         // Rate-limiting zone: translation aims the probe's coast at the axis.
-                        let dv = phase2::zone_lateral_dv(&st2, j, &cfg.phase2);
+                        let dv = phase2::zone_lateral_dv(&st2, j, &a_coast, &cfg.phase2);
                         t_regions[j + 1] = if dv == 0.0 { Region::IV } else { Region::III };
                         dv_t[j + 1] = dv;
                         continue;

@@ -263,7 +263,12 @@ pub fn range_decision(
 ///
 /// Over the coast the relative rate is held at zero, so the probe drifts with the c.g.: it
 /// reaches the port after `t_go = X_p / Xdot` (probe distance over the c.g. closing rate,
-/// at least the zone's lower bound) at the lateral position `miss = Y_p + Ydot_cg t_go`.
+/// at least the zone's lower bound) at the lateral position
+/// `miss = Y_p + Ydot_cg t_go + a t_go^2 / 2`, with `a` = `accel_t_mps2[j]` the c.g.'s
+/// acceleration relative to the TCS in the coast (the caller's: the Coriolis term
+/// `-2 w_T x v` of a target frame turning at `w_T`; the seed's law neglects orbital
+/// mechanics, 7.5, but over a coast of a minute or more the V-bar approach's Coriolis push,
+/// `2 n v` = 5e-5 m/s^2 at 0.08 ft/s, drifts the probe 0.2 m off the axis).
 /// Outside the probe deadband the c.g. is given the velocity change `-miss / t_go` that puts
 /// the coast on the axis; inside, nothing. The c.g. deadband logic outside the zone leaves
 /// the c.g. rate anywhere within its rate deadband, which over a coast of a minute or more
@@ -272,14 +277,19 @@ pub fn range_decision(
 /// rotation jets hold the relative rate ([`Phase2Config::zone_rate_deadband_radps`]): the
 /// probe logic's rotation would not last through the coast.
 #[must_use]
-pub fn zone_lateral_dv(st: &Phase2State, j: usize, cfg: &Phase2Config) -> f64 {
+pub fn zone_lateral_dv(
+    st: &Phase2State,
+    j: usize,
+    accel_t_mps2: &[f64; 2],
+    cfg: &Phase2Config,
+) -> f64 {
     let closing = (-st.range_rate_mps).max(cfg.rate_low_mps);
     let t_go = st.probe_distance_m.max(0.0) / closing;
-    let (y, v) = (st.probe_m[j], st.cg_rate_mps[j]);
-    if !(t_go.is_finite() && t_go > 0.0 && y.is_finite() && v.is_finite()) {
+    let (y, v, a) = (st.probe_m[j], st.cg_rate_mps[j], accel_t_mps2[j]);
+    if !(t_go.is_finite() && t_go > 0.0 && y.is_finite() && v.is_finite() && a.is_finite()) {
         return 0.0;
     }
-    let miss = y + v * t_go;
+    let miss = y + v * t_go + 0.5 * a * t_go * t_go;
     if miss.abs() <= cfg.probe.deadband_m {
         return 0.0;
     }
@@ -430,20 +440,27 @@ mod tests {
             lever_axial_m: 21.8,
         };
         // t_go = 60 s: y misses by 0.1 + 0.12 = 0.22 m, z by 0.02 - 0.03 = -0.01 m.
-        assert!((zone_lateral_dv(&st, 0, &c) + 0.22 / 60.0).abs() < 1e-12);
-        assert_eq!(zone_lateral_dv(&st, 1, &c), 0.0);
+        let none = [0.0; 2];
+        assert!((zone_lateral_dv(&st, 0, &none, &c) + 0.22 / 60.0).abs() < 1e-12);
+        assert_eq!(zone_lateral_dv(&st, 1, &none, &c), 0.0);
+        // A steady acceleration over the coast: z, inside the deadband without it, now
+        // misses by -0.01 + 0.5 * 5e-5 * 3600 = 0.08 m and is aimed back.
+        let coriolis = [0.0, 5e-5];
+        let dz = zone_lateral_dv(&st, 1, &coriolis, &c);
+        assert!((dz + 0.08 / 60.0).abs() < 1e-12, "{dz}");
         // Below the zone's lower bound the coast time is the bound's.
         let slow = Phase2State {
             range_rate_mps: 0.0,
             ..st
         };
         let t_go = 1.5 / c.rate_low_mps;
-        assert!((zone_lateral_dv(&slow, 0, &c) + (0.1 + 0.002 * t_go) / t_go).abs() < 1e-12);
+        assert!((zone_lateral_dv(&slow, 0, &none, &c) + (0.1 + 0.002 * t_go) / t_go).abs() < 1e-12);
         let bad = Phase2State {
             probe_m: [f64::NAN, 0.0],
             ..st
         };
-        assert_eq!(zone_lateral_dv(&bad, 0, &c), 0.0);
+        assert_eq!(zone_lateral_dv(&bad, 0, &none, &c), 0.0);
+        assert_eq!(zone_lateral_dv(&st, 0, &[f64::NAN, 0.0], &c), 0.0);
     }
 
     #[test]

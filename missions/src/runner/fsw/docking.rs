@@ -44,6 +44,9 @@ pub(crate) struct DockingInputs {
     /// Docking navigation's estimate of the target frame's inertial rate, body axes,
     /// rad/s.
     pub target_rate_body: Vector3<f64>,
+    /// The c.g.'s gravity-gradient acceleration relative to the target frame, body axes,
+    /// m/s^2 (`DockingLawInput::tidal_accel_body_mps2`).
+    pub tidal_accel_body: Vector3<f64>,
 }
 
 /// The docking phase's figures for `summary.json` (`rendezvous.docking`).
@@ -350,6 +353,8 @@ impl DockingRun {
                 .map_err(law_err(t_s))?;
                 input.omega_target_body_radps =
                     inputs.map_or(Vector3::zeros(), |i| i.target_rate_body);
+                input.tidal_accel_body_mps2 =
+                    inputs.map_or(Vector3::zeros(), |i| i.tidal_accel_body);
                 Some(input)
             }
             _ => None,

@@ -186,6 +186,36 @@ fn relative_errors(
     }
 }
 
+/// The orbiter c.g.'s gravity-gradient acceleration relative to the target frame, body axes,
+/// m/s^2, from docking navigation's c.g. position relative to the target port (the port
+/// stands in for the target's c.g.: Skylab's drogue is 0.5-1.1 m off its c.g. radially,
+/// 4e-6 m/s^2 of tidal acceleration) resolved in the target's LVLH frame (x radial, z orbit
+/// normal) of the target state estimate: Clohessy-Wiltshire `n^2 (3x, 0, -z)` for a target
+/// frame turning with LVLH (the centrifugal term of that turn included), the inertial tidal
+/// acceleration `n^2 (2x, -y, -z)` for a target frame fixed in inertial space \[RECON\]; zero
+/// without both estimates. (Not the radar filter's relative position: started at station
+/// keeping, as in missions/docking_approach.toml, it is tens of metres off.)
+fn tidal_accel_body(
+    target: Option<(Vector3<f64>, Vector3<f64>)>,
+    docking: Option<&gnc::nav::docking::filter::DockingEstimate>,
+    nav: &InertialState,
+    lvlh: bool,
+) -> Vector3<f64> {
+    let (Some((rt, vt)), Some(d)) = (target, docking) else {
+        return Vector3::zeros();
+    };
+    let frame = Lvlh::new(rt, vt).rotation_lvlh_to_eci();
+    let r_body = d.m_body_to_target.transpose() * d.r_cg_t_m;
+    let r = frame.inverse() * (nav.q_eci_to_body.inverse() * r_body);
+    let n2 = (rt.cross(&vt).norm() / rt.norm_squared()).powi(2);
+    let a_lvlh = if lvlh {
+        n2 * Vector3::new(3.0 * r.x, 0.0, -r.z)
+    } else {
+        n2 * Vector3::new(2.0 * r.x, -r.y, -r.z)
+    };
+    nav.q_eci_to_body * (frame * a_lvlh)
+}
+
 /// Square roots of the diagonal of W W^T.
 fn sigmas<const R: usize, const C: usize>(w: &nalgebra::SMatrix<f64, R, C>) -> [f64; R] {
     std::array::from_fn(|i| w.row(i).norm())
@@ -592,6 +622,12 @@ impl Fsw {
                 truth,
             );
             let mut know = know;
+            let tidal_accel_body = tidal_accel_body(
+                know.target,
+                self.docking_nav.as_ref().and_then(|c| c.estimate.as_ref()),
+                &nav,
+                self.target_turns_with_lvlh,
+            );
             know.docking = Some(docking::DockingInputs {
                 solution: self.docking_fresh.take(),
                 omega_body: sensed.omega_body,
@@ -600,6 +636,7 @@ impl Fsw {
                     .as_ref()
                     .and_then(|c| c.estimate)
                     .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
+                tidal_accel_body,
             });
             let phase_truth = phase_truth(
                 vehicles,
@@ -1289,5 +1326,74 @@ fn phase_truth(
         range_m,
         speed_m_s,
         nav_error,
+    }
+}
+
+#[cfg(test)]
+mod tidal_tests {
+    use super::tidal_accel_body;
+    use gnc::nav::docking::filter::DockingEstimate;
+    use gnc::nav::powered::InertialState;
+    use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+    fn estimate(r_cg_t_m: Vector3<f64>) -> DockingEstimate {
+        DockingEstimate {
+            t_s: 0.0,
+            r_hatch_body_m: -r_cg_t_m,
+            v_hatch_body_mps: Vector3::zeros(),
+            m_body_to_target: Matrix3::identity(),
+            r_cg_t_m,
+            v_cg_t_mps: Vector3::zeros(),
+            sigma_r_t_m: Vector3::repeat(0.01),
+            sigma_v_t_mps: Vector3::repeat(0.001),
+            omega_target_body_radps: Vector3::zeros(),
+            sigma_attitude_rad: 1e-3,
+            measurement_accepted: true,
+        }
+    }
+
+    /// A target on a circular orbit along ECI x (LVLH = ECI axes there), the orbiter's body
+    /// and the target frame on ECI axes: 10 m radially out gives CW's 3 n^2 x for a frame
+    /// turning with LVLH and the inertial tidal 2 n^2 x for a fixed one; 5 m out of plane
+    /// gives -n^2 z either way; no docking estimate, nothing.
+    #[test]
+    fn tidal_acceleration_is_clohessy_wiltshire_in_lvlh() {
+        let mu: f64 = 3.986004418e14;
+        let r: f64 = 7.0e6;
+        let v = (mu / r).sqrt();
+        let target = Some((Vector3::new(r, 0.0, 0.0), Vector3::new(0.0, v, 0.0)));
+        let n2 = mu / r.powi(3);
+        let nav = InertialState {
+            t_s: 0.0,
+            r_eci_m: Vector3::new(r + 10.0, 0.0, 0.0),
+            v_eci_mps: Vector3::new(0.0, v, 0.0),
+            q_eci_to_body: UnitQuaternion::identity(),
+        };
+        let up = estimate(Vector3::new(10.0, 0.0, 0.0));
+        let a = tidal_accel_body(target, Some(&up), &nav, true);
+        assert!(
+            (a - Vector3::new(30.0 * n2, 0.0, 0.0)).norm() < 1e-12 * n2,
+            "{a:?}"
+        );
+        let a = tidal_accel_body(target, Some(&up), &nav, false);
+        assert!(
+            (a - Vector3::new(20.0 * n2, 0.0, 0.0)).norm() < 1e-12 * n2,
+            "{a:?}"
+        );
+        let side = estimate(Vector3::new(0.0, 0.0, 5.0));
+        let a = tidal_accel_body(target, Some(&side), &nav, true);
+        assert!(
+            (a - Vector3::new(0.0, 0.0, -5.0 * n2)).norm() < 1e-12 * n2,
+            "{a:?}"
+        );
+        // Along-track: nothing in LVLH, -n^2 y for an inertial frame.
+        let ahead = estimate(Vector3::new(0.0, 20.0, 0.0));
+        assert!(tidal_accel_body(target, Some(&ahead), &nav, true).norm() < 1e-12 * n2);
+        let a = tidal_accel_body(target, Some(&ahead), &nav, false);
+        assert!(
+            (a - Vector3::new(0.0, -20.0 * n2, 0.0)).norm() < 1e-12 * n2,
+            "{a:?}"
+        );
+        assert_eq!(tidal_accel_body(target, None, &nav, true), Vector3::zeros());
     }
 }
