@@ -244,7 +244,7 @@ pub struct DockingLawInput {
     /// ([`phase2::zone_lateral_dv`]).
     pub omega_target_body_radps: Vector3<f64>,
     /// The c.g.'s gravity-gradient acceleration relative to the target frame, body axes,
-    /// m/s^2 (from navigation's relative position: for a target holding an LVLH attitude
+    /// m/s^2 (from docking navigation's position: for a target holding an LVLH attitude
     /// the Clohessy-Wiltshire `(3 n^2 x, 0, -n^2 z)` of the target's LVLH frame; zero
     /// neglects it). With the Coriolis term of `omega_target_body_radps` it is the drift the
     /// rate-limiting zone aims the coast against ([`phase2::zone_lateral_dv`]) \[RECON\].

@@ -266,7 +266,8 @@ pub fn range_decision(
 /// at least the zone's lower bound) at the lateral position
 /// `miss = Y_p + Ydot_cg t_go + a t_go^2 / 2`, with `a` = `accel_t_mps2[j]` the c.g.'s
 /// acceleration relative to the TCS in the coast (the caller's: the Coriolis term
-/// `-2 w_T x v` of a target frame turning at `w_T`; the seed's law neglects orbital
+/// `-2 w_T x v` of a target frame turning at `w_T` and the gravity gradient,
+/// `DockingLawInput::tidal_accel_body_mps2`; the seed's law neglects orbital
 /// mechanics, 7.5, but over a coast of a minute or more the V-bar approach's Coriolis push,
 /// `2 n v` = 5e-5 m/s^2 at 0.08 ft/s, drifts the probe 0.2 m off the axis).
 /// Outside the probe deadband the c.g. is given the velocity change `-miss / t_go` that puts
