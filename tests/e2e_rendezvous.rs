@@ -12,6 +12,34 @@ mod common;
 
 use common::{rvd, scratch, summary, text};
 
+/// `missions/skylab.toml` with its vehicle paths made absolute (for copies written elsewhere).
+fn skylab_source() -> String {
+    std::fs::read_to_string("missions/skylab.toml")
+        .unwrap()
+        .replace(
+            "../vehicles",
+            &format!("{}/vehicles", env!("CARGO_MANIFEST_DIR")),
+        )
+}
+
+/// The summary's first contact (`contact`) inside the seed's limits (part3 section 7.9):
+/// closing 0.05-0.1 ft/s, lateral at the probe <= 1 ft, pitch and yaw misalignment and roll
+/// <= 2 deg.
+fn assert_first_contact_within_seed_limits(c: &serde_json::Value) {
+    const FT: f64 = 0.3048;
+    let closing = c["closing_speed_m_s"].as_f64().unwrap() / FT;
+    assert!(
+        (0.05..=0.1).contains(&closing),
+        "closing {closing} ft/s: {c}"
+    );
+    let lateral = c["lateral_miss_m"].as_f64().unwrap() / FT;
+    assert!(lateral <= 1.0, "lateral {lateral} ft: {c}");
+    for m in &c["misalignment_deg"].as_array().unwrap()[..2] {
+        assert!(m.as_f64().unwrap().abs() <= 2.0, "{c}");
+    }
+    assert!(c["roll_deg"].as_f64().unwrap().abs() <= 2.0, "{c}");
+}
+
 #[test]
 fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
     let dir = scratch("e2e_rendezvous", "skylab");
@@ -145,19 +173,7 @@ fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
     {
         // First contact within the seed's limits, then the stack flies its 30 min as one
         // body under the orbiter's DAP (phase "docked") and the run ends.
-        const FT: f64 = 0.3048;
-        let closing = c["closing_speed_m_s"].as_f64().unwrap() / FT;
-        assert!(
-            (0.05..=0.1).contains(&closing),
-            "closing {closing} ft/s: {c}"
-        );
-        let lateral = c["lateral_miss_m"].as_f64().unwrap() / FT;
-        assert!(lateral <= 1.0, "lateral {lateral} ft: {c}");
-        let mis = c["misalignment_deg"].as_array().unwrap();
-        for m in &mis[..2] {
-            assert!(m.as_f64().unwrap().abs() <= 2.0, "{c}");
-        }
-        assert!(c["roll_deg"].as_f64().unwrap().abs() <= 2.0, "{c}");
+        assert_first_contact_within_seed_limits(c);
         let st = &s["stack"];
         let formed = st["formed_at_s"].as_f64().unwrap();
         assert!(
@@ -192,12 +208,7 @@ fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
 
 #[test]
 fn e2e_rendezvous_sequence_errors_are_located() {
-    let src = std::fs::read_to_string("missions/skylab.toml")
-        .unwrap()
-        .replace(
-            "../vehicles",
-            &format!("{}/vehicles", env!("CARGO_MANIFEST_DIR")),
-        );
+    let src = skylab_source();
     let dir = scratch("e2e_rendezvous", "check");
     std::fs::create_dir_all(&dir).unwrap();
     let cases = [
@@ -252,12 +263,7 @@ fn e2e_rendezvous_sequence_errors_are_located() {
 /// again at the earliest burn time (events "rendezvous_refresh", "rendezvous_late").
 #[test]
 fn regress_late_tpi_search_is_flown_at_a_time_it_was_solved_for() {
-    let src = std::fs::read_to_string("missions/skylab.toml")
-        .unwrap()
-        .replace(
-            "../vehicles",
-            &format!("{}/vehicles", env!("CARGO_MANIFEST_DIR")),
-        );
+    let src = skylab_source();
     let seed_line = src.lines().find(|l| l.starts_with("seed = ")).unwrap();
     let src = src.replacen(seed_line, "seed = 9", 1);
     let dir = scratch("e2e_rendezvous", "late_tpi");
@@ -328,13 +334,6 @@ fn e2e_second_mission_docks_in_another_orbit() {
     let c = &s["contact"];
     println!("skylab_28deg contact: {c}");
     assert_eq!(c["outcome"].as_str(), Some("docked"), "{c}");
-    const FT: f64 = 0.3048;
-    let closing = c["closing_speed_m_s"].as_f64().unwrap() / FT;
-    assert!((0.05..=0.1).contains(&closing), "closing {closing} ft/s");
-    assert!(c["lateral_miss_m"].as_f64().unwrap() / FT <= 1.0, "{c}");
-    for m in &c["misalignment_deg"].as_array().unwrap()[..2] {
-        assert!(m.as_f64().unwrap().abs() <= 2.0, "{c}");
-    }
-    assert!(c["roll_deg"].as_f64().unwrap().abs() <= 2.0, "{c}");
+    assert_first_contact_within_seed_limits(c);
     assert_eq!(s["outcome"]["status"], "completed");
 }

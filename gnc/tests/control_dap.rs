@@ -111,6 +111,36 @@ fn fly(
     }
 }
 
+/// Fly a `Maneuver` from `q0` (at rest) to `target` for 400 s: the body at the end, the
+/// largest body rate and the time the DAP first reports the slew done (after 10 s).
+fn fly_slew(
+    dap: &mut CoastDap,
+    table: &JetTable,
+    q0: UnitQuaternion<f64>,
+    target: UnitQuaternion<f64>,
+) -> (RigidBody, f64, Option<f64>) {
+    let mut body = RigidBody::orbiter(q0, Vector3::zeros());
+    dap.set_mode(DapMode::Maneuver {
+        waypoints: vec![target],
+    });
+    let mut max_w: f64 = 0.0;
+    let mut done_at = None;
+    fly(
+        dap,
+        table,
+        &mut body,
+        400.0,
+        |t, b, out| {
+            max_w = max_w.max(b.omega_body.norm());
+            if done_at.is_none() && t > 10.0 && !out.maneuvering {
+                done_at = Some(t);
+            }
+        },
+        false,
+    );
+    (body, max_w, done_at)
+}
+
 #[test]
 fn control_dap_attitude_hold_within_deadband() {
     let table = orbiter_jets();
@@ -162,25 +192,7 @@ fn control_dap_maneuver_90_deg_within_rate_limit() {
     let axis = Vector3::new(1.0, -2.0, 1.5).normalize();
     let turn = UnitQuaternion::from_scaled_axis(axis * 90f64.to_radians());
     let target = turn.inverse() * q0;
-    let mut body = RigidBody::orbiter(q0, Vector3::zeros());
-    dap.set_mode(DapMode::Maneuver {
-        waypoints: vec![target],
-    });
-    let mut max_w: f64 = 0.0;
-    let mut done_at = None;
-    fly(
-        &mut dap,
-        &table,
-        &mut body,
-        400.0,
-        |t, b, out| {
-            max_w = max_w.max(b.omega_body.norm());
-            if done_at.is_none() && t > 10.0 && !out.maneuvering {
-                done_at = Some(t);
-            }
-        },
-        false,
-    );
+    let (body, max_w, done_at) = fly_slew(&mut dap, &table, q0, target);
     let e = attitude_error_body(&body.q_eci_to_body, &target);
     let limit = cfg.maneuver_rate_rad_s + cfg.rate_deadband_rad_s.max();
     println!(
@@ -547,25 +559,7 @@ fn control_dap_set_maneuver_rate_slows_the_next_slew() {
     let q0 = UnitQuaternion::from_euler_angles(0.1, 0.2, -0.3);
     let turn = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, 1.0) * 30f64.to_radians());
     let target = turn.inverse() * q0;
-    let mut body = RigidBody::orbiter(q0, Vector3::zeros());
-    dap.set_mode(DapMode::Maneuver {
-        waypoints: vec![target],
-    });
-    let mut max_w: f64 = 0.0;
-    let mut done_at = None;
-    fly(
-        &mut dap,
-        &table,
-        &mut body,
-        400.0,
-        |t, b, out| {
-            max_w = max_w.max(b.omega_body.norm());
-            if done_at.is_none() && t > 10.0 && !out.maneuvering {
-                done_at = Some(t);
-            }
-        },
-        false,
-    );
+    let (_, max_w, done_at) = fly_slew(&mut dap, &table, q0, target);
     let limit = slow + cfg.rate_deadband_rad_s.max();
     println!(
         "30 deg slew at 0.2 deg/s: done at {done_at:?} s, max |omega| {:.3} deg/s",

@@ -55,6 +55,15 @@ pub struct DockingNavSummary {
     pub ambiguous_resolved: u64,
 }
 
+/// A docking-filter error at `t_s` as the mission's control error.
+fn filter_err(t_s: f64) -> impl FnOnce(gnc::GncError) -> MissionError {
+    move |source| MissionError::Control {
+        t_s,
+        what: "docking filter".into(),
+        source,
+    }
+}
+
 /// The channel: navigator, mount, counters and the last solution.
 pub(crate) struct DockingNavChannel {
     nav: DockingNav,
@@ -125,13 +134,8 @@ impl DockingNavChannel {
             what: "docking navigation".into(),
             source,
         })?;
-        let filter = DockingFilter::try_new(DockingFilterConfig::default()).map_err(|source| {
-            MissionError::Control {
-                t_s: 0.0,
-                what: "docking filter".into(),
-                source,
-            }
-        })?;
+        let filter =
+            DockingFilter::try_new(DockingFilterConfig::default()).map_err(filter_err(0.0))?;
         Ok(Self {
             nav,
             mount,
@@ -165,11 +169,7 @@ impl DockingNavChannel {
     ) -> Result<(), MissionError> {
         self.filter
             .set_velocity_prior(prior)
-            .map_err(|source| MissionError::Control {
-                t_s,
-                what: "docking filter".into(),
-                source,
-            })
+            .map_err(filter_err(t_s))
     }
 
     /// Solve one frame and run the filter (`omega_body`: gyro rate; `dv_body`: sensed
@@ -196,11 +196,7 @@ impl DockingNavChannel {
         let prior = self
             .filter
             .predict(frame.t_s, omega_body, dv_body, lever_body)
-            .map_err(|source| MissionError::Control {
-                t_s: frame.t_s,
-                what: "docking filter".into(),
-                source,
-            })?
+            .map_err(filter_err(frame.t_s))?
             .map(|e| {
                 e.pose_prior(
                     self.filter.config().min_sigma_m,
@@ -219,11 +215,7 @@ impl DockingNavChannel {
         let est = self
             .filter
             .step(frame.t_s, omega_body, dv_body, lever_body, raw.as_ref())
-            .map_err(|source| MissionError::Control {
-                t_s: frame.t_s,
-                what: "docking filter".into(),
-                source,
-            })?;
+            .map_err(filter_err(frame.t_s))?;
         self.estimate = est;
         if est.is_some_and(|e| e.measurement_accepted) {
             self.last_solved_s = Some(frame.t_s);
