@@ -152,8 +152,9 @@ fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
     assert!(nav_err(5) < 500.0, "{}", phases[5]);
     assert!(nav_err(8) < 50.0, "{braking}");
     // Skylab held its torque-equilibrium attitude on its CMGs, far from saturation (the
-    // largest error is the docking's push during the contact, which flies Skylab without
-    // its CMG torque: 0.76 deg).
+    // largest error comes from the docking's push during the contact, which flies Skylab
+    // without its CMG torque: 0.01 deg on the shipped seed, 0.9-2.1 deg on seeds whose
+    // first contact is 1-2 deg misaligned).
     let hold = &s["vehicles"][0]["attitude_hold"];
     assert!(hold["max_error_deg"].as_f64().unwrap() < 2.0, "{hold}");
     assert!(
@@ -299,8 +300,11 @@ fn regress_late_tpi_search_is_flown_at_a_time_it_was_solved_for() {
         .map(|x| x.as_str().unwrap())
         .collect();
     assert!(reached.contains(&"docking"), "{reached:?}");
-    // the insertion plan, 7 maneuver re-solves, 2 refreshes and the late TPI's
-    assert!(r["plans"].as_u64().unwrap() >= 11, "{r}");
+    // The insertion plan, 7 maneuver re-solves and the refresh on convergence before TPI.
+    // (Until the coast integration carried its trajectory across wake-ups, seed 9's
+    // refreshed search also landed too early and was solved again, "rendezvous_late": 11
+    // plans; no seed of 1..40 takes that path now.)
+    assert!(r["plans"].as_u64().unwrap() >= 9, "{r}");
 }
 
 /// The second mission (issue 6: another target orbit, insertion phase angle and vehicle

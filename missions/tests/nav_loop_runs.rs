@@ -180,7 +180,12 @@ fn nav_loop_truth_mode_has_no_navigation_error_and_says_so() {
     assert_eq!(n.mode, "truth");
     assert_eq!(n.inertial.position_error_m, 0.0);
     assert_eq!(n.inertial.velocity_error_m_s, 0.0);
-    assert_eq!(n.inertial.attitude_error_deg, 0.0);
+    // The same quaternion on both sides: q q^-1 is the identity only to rounding.
+    assert!(
+        n.inertial.attitude_error_deg < 1e-12,
+        "{}",
+        n.inertial.attitude_error_deg
+    );
     let rel = n.relative.as_ref().unwrap_or_else(|| panic!("no relative"));
     assert_eq!(rel.source, "truth");
     assert_eq!(rel.position_error_m, 0.0);

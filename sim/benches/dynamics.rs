@@ -5,13 +5,17 @@
 //!   gravity-gradient torque (goal <= 0.5 us).
 //! * `coast_1day_j2_dop853`: a 1-day LEO coast with J2 by DOP853 at rtol 1e-12 (1 cm
 //!   accuracy with a 100x margin, see `tests/val_j2.rs`) (goal <= 1 ms).
+//! * `coast_1000s_read_every_80ms_{arcs,dense}`: the same coast for 1000 s, its state wanted
+//!   at every 0.08 s DAP wake-up: one DOP853 arc landing on each wake-up, against one
+//!   trajectory read from its dense output (`sim::integrate::dense`, what the mission
+//!   executive does between commands).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::{Matrix3, SVector, UnitQuaternion, Vector3};
 use sim::body::{MassProperties, RigidState};
 use sim::dynamics::{Environment, OrbitOde, RigidBodyOde, pack_rigid};
 use sim::gravity::{Gravity, GravityTerms};
-use sim::integrate::{Dop853, Tolerances, rk4_step};
+use sim::integrate::{DenseTrack, Dop853, Tolerances, rk4_step};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -69,6 +73,30 @@ fn bench(c: &mut Criterion) {
             let mut int = Dop853::new(Tolerances::default(), 3600.0);
             int.integrate(&mut orbit, 0.0, black_box(&y0), 86_400.0)
                 .unwrap()
+        })
+    });
+    c.bench_function("coast_1000s_read_every_80ms_arcs", |b| {
+        b.iter(|| {
+            let mut int = Dop853::new(Tolerances::default(), 600.0);
+            let mut y = y0;
+            for k in 0..12_500 {
+                let t0 = f64::from(k) * 0.08;
+                y = int.integrate(&mut orbit, t0, &y, t0 + 0.08).unwrap();
+            }
+            y
+        })
+    });
+    c.bench_function("coast_1000s_read_every_80ms_dense", |b| {
+        b.iter(|| {
+            let mut int = Dop853::new(Tolerances::default(), 600.0);
+            let mut track = DenseTrack::start(&mut int, &mut orbit, 0.0, black_box(&y0)).unwrap();
+            let mut y = y0;
+            for k in 1..=12_500 {
+                y = track
+                    .state_at(&mut int, &mut orbit, f64::from(k) * 0.08)
+                    .unwrap();
+            }
+            y
         })
     });
 }

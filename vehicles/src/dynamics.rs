@@ -344,6 +344,26 @@ impl Ode<VEHICLE_STATE_LEN> for VehicleOde<'_> {
     }
 }
 
+/// Puts gimbals that [`gimbals_settled`] calls settled exactly onto their (clamped) commands,
+/// at rest. The executive calls it when a coast begins: the gimbal servo is stiff, and a
+/// long coast step (`sim::integrate::dense`) would otherwise chase its last 1e-9 rad with
+/// rejected steps and an interpolant that wanders back out of the settled band.
+pub fn settle_gimbals(model: &VehicleModel, act: &Actuators, y: &mut VehicleState) {
+    if !gimbals_settled(model, act, y) {
+        return;
+    }
+    for e in &model.engines {
+        if let (Some(g), Some(slot)) = (e.gimbal, e.gimbal_slot) {
+            let b = IDX_GIMBAL + 4 * slot;
+            let (cp, cy) = act.gimbal_cmd_rad[slot];
+            y[b] = cp.clamp(-g.limit_rad, g.limit_rad);
+            y[b + 1] = 0.0;
+            y[b + 2] = cy.clamp(-g.limit_rad, g.limit_rad);
+            y[b + 3] = 0.0;
+        }
+    }
+}
+
 /// Whether the gimbal actuators are still moving or away from their commands (the executive
 /// then keeps integrating with the fixed-step method).
 pub fn gimbals_settled(model: &VehicleModel, act: &Actuators, y: &VehicleState) -> bool {

@@ -234,3 +234,55 @@ fn stack_merge_adds_the_payload_rigidly() {
     assert_eq!(stack.jets.len(), o.jets.len());
     assert!(stack.docking.is_none() && stack.attitude_control.is_none());
 }
+
+/// `settle_gimbals`: gimbals inside `gimbals_settled`'s 1e-9 band are put exactly on their
+/// commands at rest (their servo's derivative is then exactly zero, so a long coast step
+/// keeps them there); gimbals still moving are left alone.
+#[test]
+fn regress_orbiter_settled_gimbals_snap_onto_their_commands() {
+    use sim::body::RigidState;
+    use vehicles::dynamics::{IDX_GIMBAL, gimbals_settled, initial_state, settle_gimbals};
+    use vehicles::propulsion::{Actuators, gimbal_axis_rates};
+    let v = load("vehicles/orbiter.toml");
+    let rest = RigidState {
+        r_eci: Vector3::new(6.8e6, 0.0, 0.0),
+        v_eci: Vector3::new(0.0, 7.6e3, 0.0),
+        q_eci_to_body: nalgebra::UnitQuaternion::identity(),
+        omega_body: Vector3::zeros(),
+    };
+    let mut act = Actuators::new(&v);
+    let gimballed: Vec<_> = v
+        .engines
+        .iter()
+        .filter_map(|e| Some((e.gimbal?, e.gimbal_slot?)))
+        .collect();
+    assert!(!gimballed.is_empty(), "the OMS engines are gimballed");
+    let mut y = initial_state(&v, &rest);
+    for &(_, slot) in &gimballed {
+        act.gimbal_cmd_rad[slot] = (0.01, -0.005);
+        let b = IDX_GIMBAL + 4 * slot;
+        y[b] = 0.01 + 4e-10;
+        y[b + 1] = -3e-10;
+        y[b + 2] = -0.005 - 2e-10;
+        y[b + 3] = 1e-10;
+    }
+    assert!(gimbals_settled(&v, &act, &y));
+    let mut moving = y;
+    moving[IDX_GIMBAL + 4 * gimballed[0].1 + 1] = 1e-6;
+    let before = moving;
+    settle_gimbals(&v, &act, &mut moving);
+    assert_eq!(moving, before, "a moving gimbal is not snapped");
+    settle_gimbals(&v, &act, &mut y);
+    for &(g, slot) in &gimballed {
+        let b = IDX_GIMBAL + 4 * slot;
+        assert_eq!(
+            [y[b], y[b + 1], y[b + 2], y[b + 3]],
+            [0.01, 0.0, -0.005, 0.0]
+        );
+        assert_eq!(gimbal_axis_rates(&g, 0.01, y[b], y[b + 1]), (0.0, 0.0));
+        assert_eq!(
+            gimbal_axis_rates(&g, -0.005, y[b + 2], y[b + 3]),
+            (0.0, 0.0)
+        );
+    }
+}

@@ -6,12 +6,13 @@ use nalgebra::{UnitQuaternion, Vector3};
 use sim::SimError;
 use sim::body::{MassProperties, RigidState};
 use sim::dynamics::{Environment, Loads};
-use sim::integrate::{Dop853, Dop853Stats, rk4_integrate};
+use sim::integrate::{DenseTrack, Dop853, Dop853Stats, rk4_integrate};
 use sim::time::SimTime;
 use vehicles::attitude_control::{AttitudeHold, HoldReference, attitude_error_angle, cmg_output};
 use vehicles::dynamics::{
-    CoreOde, IDX_DV_MAG, VehicleOde, VehicleState, cmg_momentum, core_state, gimbals_settled,
-    initial_state, mass_properties, rigid_state, tank_masses, tidy,
+    CORE_STATE_LEN, CoreOde, IDX_DV_MAG, VEHICLE_STATE_LEN, VehicleOde, VehicleState, cmg_momentum,
+    core_state, gimbals_settled, initial_state, mass_properties, rigid_state, settle_gimbals,
+    tank_masses, tidy,
 };
 use vehicles::model::{MAX_TANKS, VehicleModel};
 use vehicles::propulsion::{Actuators, EngineTiming};
@@ -53,6 +54,51 @@ pub struct VehicleSim<'m> {
     /// Rigidly attached to another vehicle (the target after a hard dock): not integrated,
     /// its state follows the host's ([`VehicleSim::follow`]).
     pub attached: Option<Attachment>,
+    /// The coast trajectory carried across events (DOP853 coast only), while nothing it
+    /// was built from has changed.
+    track: Option<CoastTrack<'m>>,
+    /// Coast tracks started (each a fresh DOP853 start: the others were continued).
+    pub coast_tracks: usize,
+}
+
+/// A DOP853 coast trajectory carried across the executive's events with its dense output
+/// (`sim::integrate::dense`): a flight-software wake-up every 0.08 s that commands nothing
+/// costs an interpolation, not a 12-stage step. Valid while the right-hand side is the one
+/// it was built with (the same hardware, actuator state and attitude hold) and the vehicle's
+/// state is the one it last gave at the time it gave it (no stack merge, contact hand-back
+/// or attachment edited it); anything else starts a new track from the state now.
+struct CoastTrack<'m> {
+    track: Track,
+    model: &'m VehicleModel,
+    act: Actuators,
+    hold: Option<AttitudeHold>,
+    /// Time (s) and state of its last answer, as tidied into the vehicle's state.
+    t_s: f64,
+    y: VehicleState,
+}
+
+enum Track {
+    /// With an attitude hold: the full state (the CMG momentum changes).
+    Full(Box<DenseTrack<VEHICLE_STATE_LEN>>),
+    /// Without one: the core state, the momentum held (see `CoreOde`).
+    Core(Box<DenseTrack<CORE_STATE_LEN>>, Vector3<f64>),
+}
+
+impl CoastTrack<'_> {
+    fn continues(
+        &self,
+        model: &VehicleModel,
+        act: &Actuators,
+        hold: &Option<AttitudeHold>,
+        t_s: f64,
+        y: &VehicleState,
+    ) -> bool {
+        self.t_s == t_s
+            && self.y == *y
+            && std::ptr::eq(self.model, model)
+            && self.act == *act
+            && self.hold == *hold
+    }
 }
 
 /// Where an attached vehicle sits on its host (the docked stack, issue 6).
@@ -163,6 +209,8 @@ impl<'m> VehicleSim<'m> {
             hold,
             hold_event: None,
             attached: None,
+            track: None,
+            coast_tracks: 0,
             hold_stats: mv
                 .attitude_hold
                 .filter(|_| hold.is_some())
@@ -283,7 +331,56 @@ impl<'m> VehicleSim<'m> {
             self.coast_arcs += 1;
             (self.coast_choice, &mut self.coast)
         };
-        let mut y = if self.hold.is_some() {
+        let dense = !powered && matches!(choice, IntegratorChoice::Dop853 { .. });
+        if dense {
+            settle_gimbals(self.model, &self.act, &mut self.y);
+        } else {
+            self.track = None;
+        }
+        let mut y = if dense {
+            let valid = self
+                .track
+                .as_ref()
+                .is_some_and(|c| c.continues(self.model, &self.act, &self.hold, s0, &self.y));
+            if !valid {
+                self.coast_tracks += 1;
+                let track = if self.hold.is_some() {
+                    Track::Full(Box::new(DenseTrack::start(
+                        integrator, &mut ode, s0, &self.y,
+                    )?))
+                } else {
+                    let h_body_nms = cmg_momentum(&self.y);
+                    let mut core = CoreOde {
+                        ode: &mut ode,
+                        h_body_nms,
+                    };
+                    let y0 = core_state(&self.y);
+                    Track::Core(
+                        Box::new(DenseTrack::start(integrator, &mut core, s0, &y0)?),
+                        h_body_nms,
+                    )
+                };
+                self.track = Some(CoastTrack {
+                    track,
+                    model: self.model,
+                    act: self.act.clone(),
+                    hold: self.hold,
+                    t_s: s0,
+                    y: self.y,
+                });
+            }
+            match &mut self.track.as_mut().expect("set above").track {
+                Track::Full(tr) => tr.state_at(integrator, &mut ode, s1)?,
+                Track::Core(tr, h_body_nms) => {
+                    let mut core = CoreOde {
+                        ode: &mut ode,
+                        h_body_nms: *h_body_nms,
+                    };
+                    let y1 = tr.state_at(integrator, &mut core, s1)?;
+                    core.full(&y1)
+                }
+            }
+        } else if self.hold.is_some() {
             match choice {
                 IntegratorChoice::Rk4 { step_s } => {
                     let (y, n) = rk4_integrate(&mut ode, s0, &self.y, s1, step_s)?;
@@ -321,6 +418,10 @@ impl<'m> VehicleSim<'m> {
             });
         }
         self.y = y;
+        if let Some(c) = self.track.as_mut() {
+            c.t_s = s1;
+            c.y = y;
+        }
         self.note_hold(s0, s1);
         Ok(())
     }
@@ -403,5 +504,76 @@ impl<'m> VehicleSim<'m> {
             }
             Action::Kink => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sim::gravity::Gravity;
+
+    fn coast_mission() -> Mission {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/coast.toml");
+        match crate::load::load_mission(&path) {
+            Ok(m) => m,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    fn env(m: &Mission) -> Environment {
+        Environment {
+            gravity: Gravity::earth(m.environment.gravity),
+            gravity_gradient: m.environment.gravity_gradient,
+        }
+    }
+
+    fn at(s: f64) -> SimTime {
+        SimTime::from_secs_f64(s)
+    }
+
+    /// The coast track read every 0.08 s (a DAP's wake-ups) for 3000 s gives the state of one
+    /// 3000 s DOP853 arc to well under a millimetre, with the steps of the error control
+    /// rather than one per wake-up; an actuator command starts a new track.
+    #[test]
+    fn regress_coast_track_read_at_dap_rate_matches_one_arc() {
+        let m = coast_mission();
+        let env = env(&m);
+        let rigid = super::super::init::initial_states(&m).expect("initial states");
+        for (i, mv) in m.vehicles.iter().enumerate() {
+            let mut read = VehicleSim::new(mv, &rigid[i], &m);
+            let mut once = VehicleSim::new(mv, &rigid[i], &m);
+            let n = 37_500; // 3000 s
+            for k in 0..n {
+                read.advance(&env, at(k as f64 * 0.08), at((k + 1) as f64 * 0.08))
+                    .expect("read");
+            }
+            once.advance(&env, at(0.0), at(3000.0)).expect("one arc");
+            let (a, b) = (read.rigid(), once.rigid());
+            assert!(
+                (a.r_eci - b.r_eci).norm() < 1e-4,
+                "{}",
+                (a.r_eci - b.r_eci).norm()
+            );
+            assert!((a.v_eci - b.v_eci).norm() < 1e-7);
+            assert!(a.q_eci_to_body.angle_to(&b.q_eci_to_body) < 1e-9);
+            assert!((a.omega_body - b.omega_body).norm() < 1e-12);
+            assert_eq!(read.coast_tracks, 1, "{}", mv.name);
+            let steps = read.dop_stats().0.accepted;
+            assert!(steps < 2_000, "{} steps for {n} reads", steps);
+        }
+        // Jets on and off: each command restarts the coast from the state then.
+        let orbiter = m.vehicles.iter().position(|v| v.role == Role::Orbiter);
+        let Some(o) = orbiter else {
+            panic!("coast.toml has an orbiter")
+        };
+        let mut v = VehicleSim::new(&m.vehicles[o], &rigid[o], &m);
+        assert!(!v.model.jets.is_empty(), "the orbiter has its ACPS jets");
+        v.advance(&env, at(0.0), at(10.0)).expect("coast");
+        v.apply(&Action::JetsOn { jets: vec![0] }, at(10.0));
+        v.advance(&env, at(10.0), at(10.08)).expect("firing");
+        v.apply(&Action::JetsOff { jets: vec![0] }, at(10.08));
+        v.advance(&env, at(10.08), at(20.0)).expect("coast");
+        assert_eq!(v.coast_tracks, 2);
+        assert_eq!(v.powered_arcs, 1);
     }
 }

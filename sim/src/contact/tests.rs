@@ -542,3 +542,38 @@ fn val_contact_pushed_contact_settles_and_transmits_force() {
     let p = m1 * s1.v_frame_m_s + m2 * s2.v_frame_m_s;
     assert!((p - Vector3::x() * f * 5.0).norm() < 1e-9 * f * 5.0);
 }
+
+/// `clearance_m`: two cubes of half-side 0.2 m with centres 1 m apart along x are 0.6 m
+/// apart; touching, 0; a body without colliders is infinitely far. `step_with` one long
+/// sub-step drifts a free body as the default sub-steps do.
+#[test]
+fn regress_contact_clearance_and_long_free_substeps() {
+    let spec = cube("a", 50.0, 0.2, 0.5, 0.0);
+    let mut w = ContactWorld::new(ContactParams::default()).expect("params");
+    let v0 = Vector3::new(0.01, 0.002, 0.0);
+    let a = w.add_body(&spec, moving(Vector3::zeros(), v0)).expect("a");
+    let b = w
+        .add_body(&spec, moving(Vector3::new(1.0, 0.0, 0.0), Vector3::zeros()))
+        .expect("b");
+    let bare = ContactBodySpec {
+        colliders: vec![],
+        ..spec.clone()
+    };
+    let c = w
+        .add_body(
+            &bare,
+            moving(Vector3::new(-4.0, 0.0, 0.0), Vector3::zeros()),
+        )
+        .expect("c");
+    assert!((w.clearance_m(a, b).expect("ab") - 0.6).abs() < 1e-12);
+    assert_eq!(w.clearance_m(a, c).expect("ac"), f64::INFINITY);
+    // One 0.1 s sub-step instead of 20: the same free drift.
+    for _ in 0..10 {
+        w.step_with(0.1, 0.1).expect("long sub-step");
+    }
+    let s = w.state(a).expect("a");
+    assert!((s.r_frame_m - v0).norm() < 1e-12, "{}", s.r_frame_m);
+    assert!((w.clearance_m(a, b).expect("ab") - 0.59).abs() < 1e-9);
+    assert!(w.step_with(0.1, 0.0).is_err());
+    assert!(w.step_with(0.1, f64::NAN).is_err());
+}

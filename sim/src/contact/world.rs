@@ -261,13 +261,26 @@ impl ContactWorld {
     ///
     /// On error (a state went non-finite) the world must be discarded.
     pub fn step(&mut self, dt_s: f64) -> Result<StepReport, ContactError> {
+        self.step_with(dt_s, self.params.substep_dt_s)
+    }
+
+    /// [`ContactWorld::step`] with sub-steps of at most `max_substep_s` instead of
+    /// [`ContactParams::substep_dt_s`]: for free flight with nothing near contact (the
+    /// docking mechanism's approach), where the short sub-steps buy nothing.
+    pub fn step_with(&mut self, dt_s: f64, max_substep_s: f64) -> Result<StepReport, ContactError> {
+        if !(max_substep_s.is_finite() && max_substep_s > 0.0) {
+            return Err(ContactError::InvalidParameter {
+                what: "max_substep_s".to_string(),
+                reason: format!("sub-step length {max_substep_s} s must be > 0"),
+            });
+        }
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(ContactError::InvalidParameter {
                 what: "dt_s".to_string(),
                 reason: format!("step length {dt_s} s must be > 0"),
             });
         }
-        let n = (dt_s / self.params.substep_dt_s).ceil();
+        let n = (dt_s / max_substep_s).ceil();
         if n > 1.0e7 {
             return Err(ContactError::InvalidParameter {
                 what: "dt_s".to_string(),
@@ -338,6 +351,36 @@ impl ContactWorld {
                 .check_finite(&self.entries[i].name, self.t_s)?;
         }
         Ok(acc.finish(&mut self.touching, self.t_s, dt_s, substeps))
+    }
+
+    /// The smallest distance between any collider of body `a` and any collider of body `b`
+    /// now (m; 0 when they touch or overlap, infinite when either has none). The colliders
+    /// are placed from their bodies' poses now (rapier moves them only inside a step, so a
+    /// state just set would otherwise be seen at its old place).
+    pub fn clearance_m(&self, a: ContactBodyId, b: ContactBodyId) -> Result<f64, ContactError> {
+        let (ha, hb) = (self.entry(a)?.handle, self.entry(b)?.handle);
+        let placed = |body: RigidBodyHandle, c: ColliderHandle| {
+            let c = &self.colliders[c];
+            let pose = match c.position_wrt_parent() {
+                Some(rel) => *self.rigid_bodies[body].position() * *rel,
+                None => *c.position(),
+            };
+            (pose, c.shape())
+        };
+        let mut best = f64::INFINITY;
+        for &ca in self.rigid_bodies[ha].colliders() {
+            for &cb in self.rigid_bodies[hb].colliders() {
+                let ((p1, s1), (p2, s2)) = (placed(ha, ca), placed(hb, cb));
+                let d = rapier3d_f64::parry::query::distance(&p1, s1, &p2, s2).map_err(|_| {
+                    ContactError::InvalidParameter {
+                        what: format!("colliders of bodies {a} and {b}"),
+                        reason: "no distance query for this shape pair".to_string(),
+                    }
+                })?;
+                best = best.min(d.distance);
+            }
+        }
+        Ok(best)
     }
 
     /// Centre of mass and velocities of every body (indexed by body id).

@@ -51,16 +51,16 @@ pub struct Dop853 {
     pub h_max: f64,
     /// Step budget per call of [`Dop853::integrate`].
     pub max_steps: usize,
-    h_next: Option<f64>,
-    fac_old: f64,
+    pub(super) h_next: Option<f64>,
+    pub(super) fac_old: f64,
     /// Counters since creation.
     pub stats: Dop853Stats,
 }
 
-const SAFE: f64 = 0.9;
-const FAC1: f64 = 1.0 / 3.0;
-const FAC2: f64 = 6.0;
-const EXPO1: f64 = 1.0 / 8.0;
+pub(super) const SAFE: f64 = 0.9;
+pub(super) const FAC1: f64 = 1.0 / 3.0;
+pub(super) const FAC2: f64 = 6.0;
+pub(super) const EXPO1: f64 = 1.0 / 8.0;
 
 impl Dop853 {
     /// A new integrator with the given tolerances and maximum step (s).
@@ -90,7 +90,7 @@ impl Dop853 {
     }
 
     /// Hairer's initial step-size guess (`hinit` of dop853.f).
-    fn initial_step<const N: usize, F: Ode<N>>(
+    pub(super) fn initial_step<const N: usize, F: Ode<N>>(
         &mut self,
         f: &mut F,
         t: f64,
@@ -231,6 +231,21 @@ impl Dop853 {
         k1: &SVector<f64, N>,
         h: f64,
     ) -> (SVector<f64, N>, f64) {
+        let (y_new, err, _) = self.try_step_stages(f, t, y, k1, h);
+        (y_new, err)
+    }
+
+    /// [`Dop853::try_step`] that also returns stages 1 to 12 (`k[0]` = k1), for the dense
+    /// output (`integrate::dense`).
+    #[inline]
+    pub(super) fn try_step_stages<const N: usize, F: Ode<N>>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        y: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        h: f64,
+    ) -> (SVector<f64, N>, f64, [SVector<f64, N>; 12]) {
         let k2 = f.derivative(t + C2 * h, &(y + k1 * (h * A21)));
         let k3 = f.derivative(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
         let k4 = f.derivative(t + C4 * h, &(y + (k1 * A41 + k3 * A43) * h));
@@ -309,10 +324,11 @@ impl Dop853 {
             deno = 1.0;
         }
         let err = h.abs() * err5 * (1.0 / (N as f64 * deno)).sqrt();
+        let k = [*k1, k2, k3, k4, k5, k6, k7, k8, k9, k10, k11, k12];
         if !all_finite(&y_new) {
-            return (y_new, f64::NAN);
+            return (y_new, f64::NAN, k);
         }
-        (y_new, err)
+        (y_new, err, k)
     }
 }
 

@@ -8,12 +8,16 @@
 //!
 //! Both integrate to an exact requested time: callers split the arc at every event (jet off
 //! times, cycle boundaries, telemetry samples) and the last step is shortened to land on it.
+//! [`dense`] instead carries a DOP853 trajectory across requested times with its continuous
+//! extension, for arcs whose dynamics do not change at them.
 //! A non-finite state is reported as [`SimError::NonFinite`](crate::SimError::NonFinite).
 
+pub mod dense;
 pub mod dop853;
 mod dop853_tableau;
 pub mod rk4;
 
+pub use dense::{DenseStep, DenseTrack};
 pub use dop853::{Dop853, Dop853Stats, Tolerances};
 pub use rk4::{rk4_integrate, rk4_step};
 

@@ -622,9 +622,10 @@ impl Fsw {
                 truth,
             );
             let mut know = know;
+            let docking_estimate = self.docking_nav.as_ref().and_then(|c| c.estimate.as_ref());
             let tidal_accel_body = tidal_accel_body(
-                know.target,
-                self.docking_nav.as_ref().and_then(|c| c.estimate.as_ref()),
+                docking_estimate.and_then(|_| *know.target),
+                docking_estimate,
                 &nav,
                 self.target_turns_with_lvlh,
             );
@@ -638,13 +639,17 @@ impl Fsw {
                     .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
                 tidal_accel_body,
             });
-            let phase_truth = phase_truth(
-                vehicles,
-                self.orbiter,
-                self.target,
-                truth,
-                know.target.map(|t| (&nav, t)),
-            );
+            let (orbiter, target) = (self.orbiter, self.target);
+            let phase_truth: rendezvous::Lazy<'_, rendezvous::PhaseTruth> =
+                rendezvous::Lazy::new(Box::new(|| {
+                    phase_truth(
+                        vehicles,
+                        orbiter,
+                        target,
+                        truth,
+                        (*know.target).map(|t| (&nav, t)),
+                    )
+                }));
             let names = [self.name.clone(), self.target_name.clone()];
             let mut ev = Vec::new();
             seq.step(
@@ -675,8 +680,8 @@ impl Fsw {
                 truth.target.map(|ts| (t.secs(), ts.r_eci, ts.v_eci))
             }
             Some(f) => {
-                let e = f.estimate();
-                Some((e.t_s, e.target.r_eci_m, e.target.v_eci_mps))
+                let tv = f.vehicle(gnc::nav::relative::Vehicle::Target);
+                Some((f.t_s(), tv.r_eci_m, tv.v_eci_mps))
             }
             None => self.target_uplink,
         };
@@ -1240,55 +1245,53 @@ impl Fsw {
 
 /// What the flight software knows of the target at `t`: the relative filter's estimate
 /// (brought to `t`) once it runs, else the uplinked state extrapolated to `t`; mode "truth"
-/// (DEBUG) is handed the true state.
-fn knowledge(
+/// (DEBUG) is handed the true state. The extrapolation (and the filter's relative estimate)
+/// are computed only when the sequencer reads them: most DAP cycles do not.
+fn knowledge<'a>(
     t: SimTime,
-    nav: &NavigationSettings,
-    relative: Option<&RelativeChannel>,
+    nav: &'a NavigationSettings,
+    relative: Option<&'a RelativeChannel>,
     uplink: Option<(f64, Vector3<f64>, Vector3<f64>)>,
     truth: &Truth,
-) -> rendezvous::Knowledge {
+) -> rendezvous::Knowledge<'a> {
     if nav.mode == NavigationMode::Truth {
+        let target = truth.target.map(|ts| (ts.r_eci, ts.v_eci));
         return rendezvous::Knowledge {
-            target: truth.target.map(|ts| (ts.r_eci, ts.v_eci)),
-            relative: None,
+            target: rendezvous::Lazy::new(Box::new(move || target)),
+            relative: rendezvous::Lazy::new(Box::new(|| None)),
             docking: None,
         };
     }
     let rel = &nav.relative;
-    let extrapolate = |(t0, r, v): (f64, Vector3<f64>, Vector3<f64>)| {
-        gnc::precision::precision_extrapolate(
-            rel.mu,
-            &rel.gravity,
-            &rel.precision,
-            r,
-            v,
-            t0,
-            t.secs(),
-        )
-        .ok()
-        .map(|o| (o.r_eci, o.v_eci))
+    let t_s = t.secs();
+    let extrapolate = move |(t0, r, v): (f64, Vector3<f64>, Vector3<f64>)| {
+        gnc::precision::precision_extrapolate(rel.mu, &rel.gravity, &rel.precision, r, v, t0, t_s)
+            .ok()
+            .map(|o| (o.r_eci, o.v_eci))
     };
     match relative.and_then(|r| r.filter()) {
         Some(f) => {
-            let e = f.estimate();
-            let target = extrapolate((e.t_s, e.target.r_eci_m, e.target.v_eci_mps));
-            let relative = ((e.t_s - t.secs()).abs() < 1e-6).then(|| {
-                (
-                    e.r_rel_lvlh_m,
-                    e.v_rel_lvlh_mps,
-                    e.sigma_r_rel_lvlh_m.norm(),
-                )
-            });
+            let tv = f.vehicle(gnc::nav::relative::Vehicle::Target);
+            let source = (f.t_s(), tv.r_eci_m, tv.v_eci_mps);
+            let current = (f.t_s() - t_s).abs() < 1e-6;
             rendezvous::Knowledge {
-                target,
-                relative,
+                target: rendezvous::Lazy::new(Box::new(move || extrapolate(source))),
+                relative: rendezvous::Lazy::new(Box::new(move || {
+                    current.then(|| {
+                        let e = f.estimate();
+                        (
+                            e.r_rel_lvlh_m,
+                            e.v_rel_lvlh_mps,
+                            e.sigma_r_rel_lvlh_m.norm(),
+                        )
+                    })
+                })),
                 docking: None,
             }
         }
         None => rendezvous::Knowledge {
-            target: uplink.and_then(extrapolate),
-            relative: None,
+            target: rendezvous::Lazy::new(Box::new(move || uplink.and_then(extrapolate))),
+            relative: rendezvous::Lazy::new(Box::new(|| None)),
             docking: None,
         },
     }

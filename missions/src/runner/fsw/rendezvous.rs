@@ -101,12 +101,19 @@ pub(crate) struct PhaseTruth {
     pub nav_error: Option<(f64, f64)>,
 }
 
+/// A value the harness computes only if the sequencer reads it (a target extrapolation
+/// every DAP cycle would cost a precision-integration step each, mostly unread).
+pub(crate) type Lazy<'a, T> = std::cell::LazyCell<T, Box<dyn FnOnce() -> T + 'a>>;
+
+/// The relative filter's estimate: (r_rel_lvlh m, v_rel_lvlh m/s, RSS position sigma m).
+pub(crate) type RelativeKnowledge = (Vector3<f64>, Vector3<f64>, f64);
+
 /// What the software knows of the target and the relative state at `t`.
-pub(crate) struct Knowledge {
+pub(crate) struct Knowledge<'a> {
     /// Target state at `t` (ECI).
-    pub target: Option<(Vector3<f64>, Vector3<f64>)>,
+    pub target: Lazy<'a, Option<(Vector3<f64>, Vector3<f64>)>>,
     /// The relative filter's estimate at `t`: (r_rel_lvlh, v_rel_lvlh, RSS position sigma).
-    pub relative: Option<(Vector3<f64>, Vector3<f64>, f64)>,
+    pub relative: Lazy<'a, Option<RelativeKnowledge>>,
     /// Docking navigation and the gyro rate this cycle (the docking phase).
     pub docking: Option<DockingInputs>,
 }
@@ -404,7 +411,7 @@ impl Sequencer {
         pin_s: Option<f64>,
         ev: &mut Vec<(&'static str, String)>,
     ) -> Result<(), MissionError> {
-        let (rt, vt) = know.target.ok_or(MissionError::Control {
+        let (rt, vt) = (*know.target).ok_or(MissionError::Control {
             t_s,
             what: "rendezvous targeting".into(),
             source: gnc::GncError::InvalidInput {
@@ -477,7 +484,7 @@ impl Sequencer {
     /// meets the hold's `position_sigma`.
     fn hold_test(&self, phase: usize, know: &Knowledge) -> Option<(f64, Option<f64>, bool)> {
         let h = self.s.holds.iter().find(|h| h.phase == phase)?;
-        let sigma = know.relative.map(|r| r.2);
+        let sigma = (*know.relative).map(|r| r.2);
         let ok = sigma.is_some_and(|s| s <= h.max_position_sigma_m);
         Some((h.timeout_s, sigma, ok))
     }
@@ -531,7 +538,7 @@ impl Sequencer {
         know: &Knowledge,
         ctl: &mut Control,
         model: &VehicleModel,
-        truth: &PhaseTruth,
+        truth: &Lazy<'_, PhaseTruth>,
         names: &[String; 2],
         ev: &mut Vec<(&'static str, String)>,
     ) -> Result<(), MissionError> {
@@ -633,7 +640,11 @@ impl Sequencer {
     /// fixed LVLH attitude rotates with the orbital rate, as the line of sight nearly does),
     /// with body +y (the wing) on the negative orbit normal (`track_wing`: or the positive
     /// one) as far as the boresight allows (in-plane pitch tracking); it is re-computed
-    /// when the line of sight has moved `track_retarget` off the boresight. The orbiter
+    /// when the line of sight has moved `track_retarget` off the boresight, checked every
+    /// `proximity_cycle` while pointing (the line of sight turns well under 0.1 deg per
+    /// 2 s cycle outside the docking phase, which points by its own law; a check every DAP
+    /// cycle cost a target extrapolation each) and every `proximity_cycle` but at least
+    /// 10 s while not. The orbiter
     /// drifts free otherwise.
     fn track(
         &mut self,
@@ -651,7 +662,12 @@ impl Sequencer {
         // The next check while not pointing (a wake of its own, see `next_wake`).
         let due = t_s >= self.next_track_s;
         if due {
-            self.next_track_s = t_s + self.s.proximity_cycle_s.max(10.0);
+            self.next_track_s = t_s
+                + if self.pointing.is_some() {
+                    self.s.proximity_cycle_s
+                } else {
+                    self.s.proximity_cycle_s.max(10.0)
+                };
         }
         if ctl.burn_in_progress() || matches!(self.name(self.cur), "docking" | "docked") {
             // A burn owns the attitude (the docking law fires its own jets); point again
@@ -659,10 +675,10 @@ impl Sequencer {
             self.pointing = None;
             return Ok(());
         }
-        if self.ended || (self.pointing.is_none() && !due) {
+        if self.ended || !due {
             return Ok(());
         }
-        let Some((rt, _)) = know.target else {
+        let Some((rt, _)) = *know.target else {
             return Ok(());
         };
         let q_lvlh = q_eci_to_lvlh(&nav.r_eci_m, &nav.v_eci_mps);
@@ -946,10 +962,10 @@ impl Sequencer {
         ev: &mut Vec<(&'static str, String)>,
     ) -> Result<(), MissionError> {
         let t_s = t.secs();
-        let Some((rt, vt)) = know.target else {
+        let Some((rt, vt)) = *know.target else {
             return Ok(());
         };
-        let p = match know.relative {
+        let p = match *know.relative {
             Some((r, v, _)) => RelativeParameters::from_lvlh(t_s, &rt, &vt, &r, &v),
             None => RelativeParameters::from_eci(t_s, &rt, &vt, &nav.r_eci_m, &nav.v_eci_mps),
         }

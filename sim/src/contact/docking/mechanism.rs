@@ -439,8 +439,11 @@ impl DockingMechanism {
     }
 
     /// Advances the mechanism by `dt_s` with the loads held constant, in sub-steps of at
-    /// most `params.contact.substep_dt_s`. After the sequence has ended, returns the final
-    /// report without stepping. On error the mechanism must be discarded.
+    /// most `params.contact.substep_dt_s` while the head can touch the drogue, of
+    /// `params.latched_substep_dt_s` once the capture latches have closed, and in one
+    /// sub-step while the approach is still clear of the cone (`free_flight`). After the
+    /// sequence has ended, returns the final report without stepping. On error the mechanism
+    /// must be discarded.
     pub fn step(
         &mut self,
         dt_s: f64,
@@ -464,7 +467,14 @@ impl DockingMechanism {
                 reason: format!("docking step length {dt_s} s must be > 0"),
             });
         }
-        let n = (dt_s / self.params.contact.substep_dt_s).ceil().max(1.0) as usize;
+        let max_substep_s = match self.seq.phase() {
+            DockingPhase::SoftCapture | DockingPhase::Retraction => {
+                self.params.latched_substep_dt_s
+            }
+            _ if self.free_flight(dt_s)? => dt_s,
+            _ => self.params.contact.substep_dt_s,
+        };
+        let n = (dt_s / max_substep_s).ceil().max(1.0) as usize;
         let h_s = dt_s / n as f64;
         for _ in 0..n {
             let before = self.seq.phase();
@@ -486,6 +496,25 @@ impl DockingMechanism {
         report.outcome = self.outcome;
         report.probe_extension_m = self.probe_extension_m()?;
         Ok(report)
+    }
+
+    /// Whether a step of `dt_s` can be one sub-step: still on the approach, and the head
+    /// further from every drogue collider than rapier's prediction distance plus twice the
+    /// distance its speed relative to the drogue covers in the step. Free flight has no
+    /// contact to resolve, and its loads (differential gravity, thrust) are held over the
+    /// step anyway; the short sub-steps resume before the head can reach the cone.
+    fn free_flight(&self, dt_s: f64) -> Result<bool, ContactError> {
+        if self.seq.phase() != DockingPhase::Approach || self.capture.is_some() {
+            return Ok(false);
+        }
+        let clearance = self.world.clearance_m(self.head_id, self.drogue_id)?;
+        if !clearance.is_finite() {
+            return Ok(false);
+        }
+        let head = self.world.state(self.head_id)?;
+        let (_, dp) = self.poses()?;
+        let v_rel = (head.v_frame_m_s - dp.velocity_at(&head.r_frame_m)).norm();
+        Ok(clearance > self.params.contact.prediction_distance_m + 2.0 * v_rel * dt_s)
     }
 
     fn apply_loads(&mut self, loads: &DockingLoads) -> Result<(), ContactError> {
@@ -522,7 +551,7 @@ impl DockingMechanism {
         let geom0 = PortGeometry::new(&self.probe, &pp0, &self.drogue, &dp0);
         self.apply_loads(loads)?;
         let share_body = 1.0 - self.head_mass.mass_kg / self.probe_vehicle_mass.mass_kg;
-        let world_report = self.world.step(h_s)?;
+        let world_report = self.world.step_with(h_s, h_s * (1.0 + 1e-9))?;
         let (pp1, dp1) = self.poses()?;
         // Interface load: each vehicle's momentum change not explained by its external force.
         let f_probe = (pp1.v_frame_m_s - pp0.v_frame_m_s) * (self.probe_body_mass.mass_kg / h_s)

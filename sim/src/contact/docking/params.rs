@@ -16,8 +16,14 @@ use super::super::{ContactError, ContactParams};
 /// estimates; a vehicle file may override them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DockingParams {
-    /// Solver settings of the contact world (its `substep_dt_s` is the mechanism's sub-step).
+    /// Solver settings of the contact world (its `substep_dt_s` is the mechanism's sub-step
+    /// while the head can touch the drogue).
     pub contact: ContactParams,
+    /// Sub-step once the capture latches have closed (soft capture and retraction), s
+    /// \[ASSUMED\] 0.02 s: the head is welded to the drogue, so nothing collides any more, and
+    /// the capture joint's fastest mode (lateral: 1e5 N/m on a ~20 t reduced mass, time
+    /// constant m/c = 0.2 s) gets 10 sub-steps per time constant.
+    pub latched_substep_dt_s: f64,
     /// Mass of the probe head, a separate body on the attenuated shaft (kg) [RECON]. It is
     /// taken out of the probe vehicle's mass so that the two add up to the vehicle exactly.
     pub head_mass_kg: f64,
@@ -90,6 +96,7 @@ impl Default for DockingParams {
     fn default() -> Self {
         Self {
             contact: ContactParams::default(),
+            latched_substep_dt_s: 0.02,
             head_mass_kg: 5.0,
             socket_clearance_m: 0.01,
             socket_depth_m: 0.05,
@@ -131,6 +138,7 @@ impl DockingParams {
         let pos = |x: f64| x.is_finite() && x > 0.0;
         let nonneg = |x: f64| x.is_finite() && x >= 0.0;
         for (what, x) in [
+            ("latched_substep_dt_s", self.latched_substep_dt_s),
             ("head_mass_kg", self.head_mass_kg),
             ("socket_clearance_m", self.socket_clearance_m),
             ("socket_depth_m", self.socket_depth_m),

@@ -471,3 +471,67 @@ fn regress_docking_misaligned_retraction_creeps_to_the_faces() {
         old.outcome()
     );
 }
+
+/// The approach's single free-flight sub-steps (`DockingMechanism::free_flight`) change
+/// nothing that matters: the same off-centre approach from 1.2 m out, stepped by the
+/// executive in 0.1 s steps (one sub-step each while the head is clear of the cone) and in
+/// 5 ms steps (every step one fine sub-step), makes first contact at the same time and
+/// conditions.
+#[test]
+fn regress_docking_free_flight_steps_keep_the_first_contact() {
+    let s = Setup {
+        tip_drogue_m: Vector3::new(0.2, -0.05, 1.2),
+        rate_drogue_rad_s: Vector3::new(2e-4, -1e-4, 0.0),
+        ..Setup::head_on(0.1 * FT)
+    };
+    let first = |dt_s: f64| {
+        let mut m = mechanism(&s);
+        while m.first_contact().is_none() && m.time_s() < 200.0 {
+            m.step(dt_s, &DockingLoads::default()).expect("step");
+        }
+        *m.first_contact().expect("contact")
+    };
+    let (coarse, fine) = (first(0.1), first(0.005));
+    assert!((coarse.t_s - fine.t_s).abs() < 1e-6, "{coarse:?} {fine:?}");
+    assert!(
+        coarse.t_s > 30.0,
+        "most of the approach is free flight: {coarse:?}"
+    );
+    assert!((coarse.closing_speed_m_s - fine.closing_speed_m_s).abs() < 1e-9);
+    assert!((coarse.lateral_miss_m - fine.lateral_miss_m).norm() < 1e-6);
+    assert!((coarse.misalignment_rad - fine.misalignment_rad).norm() < 1e-8);
+}
+
+/// Once latched, 20 ms sub-steps (`DockingParams::latched_substep_dt_s`) fly soft capture
+/// and retraction as 5 ms ones do: hard dock within 0.1 s, the same attenuator stroke to
+/// 1 mm and the peak load to 2 %.
+#[test]
+fn regress_docking_latched_substeps_keep_the_attenuation() {
+    let s = Setup {
+        tip_drogue_m: Vector3::new(0.2, 0.0, 0.4),
+        ..Setup::head_on(0.1 * FT)
+    };
+    let dock = |latched_substep_dt_s: f64| {
+        let params = DockingParams {
+            latched_substep_dt_s,
+            ..DockingParams::default()
+        };
+        let mut m = DockingMechanism::new(&probe_vehicle(&s), &drogue_vehicle(), params)
+            .expect("mechanism");
+        run(&mut m, 0.1, 250.0, &DockingLoads::default());
+        let Some(DockingOutcome::Docked { t_s }) = m.outcome() else {
+            panic!("not docked: {:?}", m.outcome())
+        };
+        (t_s, *m.figures())
+    };
+    let ((t_c, f_c), (t_f, f_f)) = (dock(0.02), dock(0.005));
+    assert!((t_c - t_f).abs() < 0.1, "{t_c} {t_f}");
+    assert!(
+        (f_c.attenuator_stroke_m - f_f.attenuator_stroke_m).abs() < 1e-3,
+        "{f_c:?} {f_f:?}"
+    );
+    assert!(
+        (f_c.peak_load_n - f_f.peak_load_n).abs() < 0.02 * f_f.peak_load_n,
+        "{f_c:?} {f_f:?}"
+    );
+}
