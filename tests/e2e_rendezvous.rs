@@ -167,6 +167,12 @@ fn e2e_skylab_mission_flies_every_phase_to_a_hard_dock() {
     println!("skylab docking: {dock}");
     assert_eq!(dock["outcome"].as_str(), Some("coast_to_contact"), "{dock}");
     assert_eq!(dock["phase1_within_limit"].as_bool(), Some(true), "{dock}");
+    // Post-contact thrust: the head's contact indicator came on before capture, and the
+    // phase pushed along the probe axis (two pulses on the shipped seed).
+    assert!(
+        dock["post_contact_pulses"].as_u64().unwrap_or(0) >= 1,
+        "{dock}"
+    );
     let c = &s["contact"];
     println!("skylab contact: {c}");
     let outcome = c["outcome"].as_str().unwrap_or("none");

@@ -336,3 +336,56 @@ fn regress_docking_coast_hold_margin_and_track_rate_are_read() {
     assert!(r.track_rate_rad_s.is_none());
     assert_eq!(r.docking.unwrap().coast_hold_margin_m, 0.0);
 }
+
+#[test]
+fn bad_docking_post_contact_pulse_longer_than_the_cycle() {
+    let t = edit(
+        "authority_fraction = 0.8",
+        "authority_fraction = 0.8\npost_contact_pulse = \"0.5 s\"",
+    );
+    run(
+        &t,
+        want(
+            "\"0.5 s\"",
+            "rendezvous.docking.post_contact_pulse",
+            "longer than the docking cycle (0.2 s)",
+            "0 s (none) up to one cycle",
+        ),
+    );
+}
+
+#[test]
+fn bad_docking_post_contact_interval_not_positive() {
+    let t = edit(
+        "authority_fraction = 0.8",
+        "authority_fraction = 0.8\npost_contact_interval = \"0 s\"",
+    );
+    run(
+        &t,
+        want(
+            "\"0 s\"",
+            "rendezvous.docking.post_contact_interval",
+            "is not positive",
+            "post_contact_interval > 0",
+        ),
+    );
+}
+
+#[test]
+fn regress_docking_post_contact_thrust_is_read() {
+    let t = edit(
+        "authority_fraction = 0.8",
+        "authority_fraction = 0.8\npost_contact_pulse = \"80 ms\"\npost_contact_interval = \"3 s\"",
+    );
+    let m = load_mission_str(&t, &mission_path()).unwrap_or_else(|e| panic!("{e}"));
+    let d = m.rendezvous.and_then(|r| r.docking).expect("docking");
+    assert!((d.post_contact_pulse_s - 0.08).abs() < 1e-15);
+    assert_eq!(d.post_contact_interval_s, 3.0);
+    // Absent: none, every 2 s.
+    let m = load_mission_str(&GOOD_TEXT, &mission_path()).unwrap_or_else(|e| panic!("{e}"));
+    let d = m.rendezvous.and_then(|r| r.docking).expect("docking");
+    assert_eq!(
+        (d.post_contact_pulse_s, d.post_contact_interval_s),
+        (0.0, 2.0)
+    );
+}

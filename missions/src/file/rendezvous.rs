@@ -191,4 +191,10 @@ pub struct DockingSpec {
     /// far ahead (probe distance at the estimated closing speed; default 0 m: at the
     /// predicted contact).
     pub coast_hold_margin: Option<Located<Quantity<Length>>>,
+    /// Post-contact thrust: on-time of one translation pulse of the law's jets along the
+    /// probe axis, fired while the probe head's contact indicator is on and the capture
+    /// latches are open (at most one cycle; default 0 s: none).
+    pub post_contact_pulse: Option<Located<Quantity<Time>>>,
+    /// Time between post-contact pulses (default 2 s).
+    pub post_contact_interval: Option<Located<Quantity<Time>>>,
 }

@@ -126,6 +126,28 @@ pub(crate) fn docking(
             x
         }
     };
+    let cycle_s = sim_time(src, &d.cycle, &key("cycle"), "cycle", false)?.secs();
+    let post_contact_pulse_s = quantity(
+        src,
+        &d.post_contact_pulse,
+        &key("post_contact_pulse"),
+        0.0,
+        true,
+    )?;
+    if let Some(v) = &d.post_contact_pulse
+        && post_contact_pulse_s > cycle_s
+    {
+        return Err(src.at(
+            v.span.clone(),
+            key("post_contact_pulse"),
+            format!(
+                "post_contact_pulse {} s is longer than the docking cycle ({} s)",
+                check::show(post_contact_pulse_s),
+                check::show(cycle_s)
+            ),
+            Some("0 s (none) up to one cycle".to_string()),
+        ));
+    }
     let p2 = &seed.phase2;
     let coast_distance_m = quantity(
         src,
@@ -135,7 +157,7 @@ pub(crate) fn docking(
         false,
     )?;
     let out = DockingSettings {
-        cycle_s: sim_time(src, &d.cycle, &key("cycle"), "cycle", false)?.secs(),
+        cycle_s,
         standoff_m: quantity(
             src,
             &d.standoff,
@@ -192,6 +214,14 @@ pub(crate) fn docking(
             &key("coast_hold_margin"),
             0.0,
             true,
+        )?,
+        post_contact_pulse_s,
+        post_contact_interval_s: quantity(
+            src,
+            &d.post_contact_interval,
+            &key("post_contact_interval"),
+            2.0,
+            false,
         )?,
         probe_deadband_m: quantity(
             src,

@@ -146,6 +146,11 @@ pub struct DockingSettings {
     pub handover_distance_m: f64,
     /// The coast rate hold ends with the predicted contact this far ahead, m.
     pub coast_hold_margin_m: f64,
+    /// Post-contact thrust pulse along the probe axis while the head is in contact and not
+    /// captured (0: none), s.
+    pub post_contact_pulse_s: f64,
+    /// Time between post-contact pulses, s.
+    pub post_contact_interval_s: f64,
     /// Phase 2 probe lateral deadband (seed 1 ft, 7.8), m.
     pub probe_deadband_m: f64,
     /// Inner (hysteresis) probe deadband, m.

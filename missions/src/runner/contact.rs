@@ -11,7 +11,9 @@
 //! gravity `m (g(r_origin + r) - g(r_origin))` and its jets' and engines' thrust as loads
 //! held over one step. Not modelled during the segment: the gravity-gradient torque (about
 //! 1e-2 N m here, against contact torques of kN m) and the propellant the jets use (the
-//! tanks are frozen; the docking law fires nothing once in contact).
+//! tanks are frozen; once in contact only the flight software's post-contact pulses fire).
+//! The flight software sees the mechanism only through its discretes: the probe head's
+//! contact indicator ([`Contact::probe_contact`]) and the latches at the hard dock.
 //!
 //! When the attempt ends (docked, missed capture, bounced off, structural limit, timeout),
 //! both vehicles get their states back in ECI. After a hard dock the stack is one body
@@ -185,6 +187,15 @@ impl Contact {
     /// Whether the mechanism flies vehicle `i` now.
     pub fn flies(&self, i: usize) -> bool {
         self.active.is_some() && (i == self.orbiter || i == self.target)
+    }
+
+    /// The probe head's contact indicator: the head has touched the drogue and the capture
+    /// latches have not closed (the mechanism's phase "Contact"), the discrete a probe's
+    /// head switches give its flight software.
+    pub fn probe_contact(&self) -> bool {
+        self.active
+            .as_ref()
+            .is_some_and(|a| a.mech.phase() == sim::contact::docking::DockingPhase::Contact)
     }
 
     /// Whether a hard dock ended the attempt (the run then ends).

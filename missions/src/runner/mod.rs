@@ -333,6 +333,9 @@ fn fly<'m>(
         for ev in queue.take_due(t) {
             apply_quiet(&ev, vehicles, recorder, t).map_err(|e| (t, e.into()))?;
         }
+        if let (Some(f), Some(c)) = (fsw.as_mut(), contact.as_ref()) {
+            f.set_probe_contact(c.probe_contact());
+        }
         if let Some(f) = fsw.as_mut().filter(|f| t >= f.next_wake()) {
             let c = f.run(t, mission, vehicles, recorder).map_err(|e| (t, e))?;
             command(c, f.orbiter(), t, vehicles, &mut queue, recorder)

@@ -18,7 +18,11 @@
 //! and the sensor is no longer read; the contact segment, `runner::contact`, takes over by
 //! geometry (the event says whether the closing speed is in the band); during the coast the coast DAP holds the body rate at the target frame's
 //! estimated rate with the `coast_jets` (no translation) until the contact predicted from the
-//! hand-over is `coast_hold_margin` ahead, then free drift ("docking_coast_hold_end"),
+//! hand-over is `coast_hold_margin` ahead, then free drift ("docking_coast_hold_end"); once
+//! the probe head's contact indicator comes on (the mechanism's discrete, `runner::contact`)
+//! and until the capture latches close, a `post_contact_pulse` of translation along the
+//! probe axis every `post_contact_interval` (the Shuttle's post-contact thrust) keeps the
+//! head pressed into the cone ("docking_post_contact_thrust" at the first);
 //! "docking_phase1_late" when Phase 1 misses its time limit and "docking_timeout" when the
 //! phase ends without contact.
 
@@ -47,6 +51,8 @@ pub(crate) struct DockingInputs {
     /// The c.g.'s gravity-gradient acceleration relative to the target frame, body axes,
     /// m/s^2 (`DockingLawInput::tidal_accel_body_mps2`).
     pub tidal_accel_body: Vector3<f64>,
+    /// The probe head's contact indicator: touching the drogue, not captured.
+    pub probe_contact: bool,
 }
 
 /// The docking phase's figures for `summary.json` (`rendezvous.docking`).
@@ -80,6 +86,9 @@ pub struct DockingReport {
     pub propellant_kg: f64,
     /// Velocity change the law commanded (sum of |dv| per axis), m/s.
     pub commanded_dv_m_s: f64,
+    /// Post-contact thrust pulses fired.
+    #[serde(default)]
+    pub post_contact_pulses: u32,
     /// How the phase ended: "coast_to_contact" (handed over to the contact mechanism),
     /// "timeout" (no hand-over), "propellant_depleted" (a tank of the law's jets ran dry
     /// before the hand-over: the law stops firing, the vehicle drifts) or "in_progress" (the
@@ -112,6 +121,8 @@ pub(crate) struct DockingRun {
     last_probe_distance_m: f64,
     /// The law's margin beyond the coast distance where its rate-limiting zone begins, m.
     zone_margin_m: f64,
+    /// Next post-contact thrust pulse allowed, s.
+    next_pct_s: f64,
     /// Figures.
     pub report: DockingReport,
 }
@@ -209,12 +220,28 @@ impl DockingRun {
             late_reported: false,
             last_probe_distance_m: f64::INFINITY,
             zone_margin_m,
+            next_pct_s: f64::NEG_INFINITY,
             report: DockingReport {
                 start_s: t_s,
                 outcome: "in_progress".into(),
                 ..DockingReport::default()
             },
         })
+    }
+
+    /// A translation pulse of `on_time_s` along the probe axis (the body axis nearest the
+    /// port frame's `x_P`; the orbiter's port axis is body -z).
+    fn probe_push(&self, on_time_s: f64) -> [AxisFiring; 3] {
+        let a = self.port.r_body_to_port.row(0);
+        let k = (0..3)
+            .max_by(|&i, &j| a[i].abs().total_cmp(&a[j].abs()))
+            .unwrap_or(0);
+        let mut tr = [AxisFiring::OFF; 3];
+        tr[k] = AxisFiring {
+            u: if a[k] > 0.0 { 1 } else { -1 },
+            on_time_s,
+        };
+        tr
     }
 
     /// The next control cycle.
@@ -281,6 +308,37 @@ impl DockingRun {
             ));
         }
         if self.coasting {
+            // Post-contact thrust (the Shuttle's PCT, Apollo's +X thrust held to capture):
+            // while the head's contact indicator is on and the capture latches are open, a
+            // translation pulse along the probe axis every `post_contact_interval` keeps the
+            // head pressed into the cone, which guides it to the socket; coasting alone, the
+            // attenuator gives back the closing speed it absorbed and the head leaves the
+            // cone (bounced off). The coast rate hold is over by then.
+            let pulse_s = self.s.post_contact_pulse_s;
+            if pulse_s > 0.0 && inputs.is_some_and(|i| i.probe_contact) && t_s >= self.next_pct_s {
+                self.next_pct_s = t_s + self.s.post_contact_interval_s;
+                self.hold_ended = true;
+                self.report.post_contact_pulses += 1;
+                let off = [AxisFiring::OFF; 3];
+                ctl.fire_direct(
+                    model,
+                    t,
+                    self.s.jets,
+                    &off,
+                    &self.probe_push(pulse_s),
+                    self.s.cycle_s,
+                )?;
+                if self.report.post_contact_pulses == 1 {
+                    ev.push((
+                        "docking_post_contact_thrust",
+                        format!(
+                            "docking: probe contact: translation pulses of {pulse_s:.2} s along the probe axis every {:.1} s until capture",
+                            self.s.post_contact_interval_s
+                        ),
+                    ));
+                }
+                return Ok(false);
+            }
             if self.hold_ended {
                 return Ok(false);
             }

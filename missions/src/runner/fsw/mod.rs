@@ -93,6 +93,8 @@ pub type FswError = Box<dyn std::error::Error + Send + Sync>;
 
 /// The orbiter's flight software in the loop.
 pub struct Fsw {
+    /// The docking probe's head contact indicator (`Fsw::set_probe_contact`).
+    probe_contact: bool,
     settings: NavigationSettings,
     orbiter: usize,
     target: Option<usize>,
@@ -339,6 +341,7 @@ impl Fsw {
             _ => None,
         };
         Ok(Some(Fsw {
+            probe_contact: false,
             settings: nav,
             orbiter,
             target,
@@ -402,6 +405,12 @@ impl Fsw {
             q.hard_docked(t.secs());
         }
         self.next_wake = self.next_wake.min(t);
+    }
+
+    /// The docking probe's head contact indicator now (`runner::contact`): set by the
+    /// executive before each cycle, read by the docking phase's post-contact thrust.
+    pub fn set_probe_contact(&mut self, on: bool) {
+        self.probe_contact = on;
     }
 
     /// Index of the orbiter (the vehicle this flight software commands).
@@ -638,6 +647,7 @@ impl Fsw {
                     .and_then(|c| c.estimate)
                     .map_or(Vector3::zeros(), |e| e.omega_target_body_radps),
                 tidal_accel_body,
+                probe_contact: self.probe_contact,
             });
             let (orbiter, target) = (self.orbiter, self.target);
             let phase_truth: rendezvous::Lazy<'_, rendezvous::PhaseTruth> =
