@@ -244,7 +244,6 @@ impl DockingRun {
         tr
     }
 
-    /// The next control cycle.
     /// The mechanism latched (the hard dock, signalled by the latch indicators): the phase
     /// ends.
     pub fn hard_docked(&mut self) {
