@@ -13,7 +13,7 @@
 //! the dynamics at a time (an actuator command, a state edit) starts a new track there from
 //! the state the old one gives.
 
-use super::dop853::{EXPO1, FAC1, FAC2, SAFE};
+use super::dop853::Verdict;
 use super::dop853_tableau::*;
 use super::{Dop853, Ode, all_finite};
 use crate::SimError;
@@ -84,35 +84,13 @@ impl Dop853 {
         let h_min = 1e-12 * t.abs().max(1.0);
         for _ in 0..self.max_steps {
             let (y1, err, k) = self.try_step_stages(f, t, y, k1, h);
-            if !err.is_finite() {
-                self.stats.rejected += 1;
-                h *= 0.1;
-                if h < h_min {
-                    return Err(SimError::NonFinite {
-                        what: "state (DOP853 dense step)".into(),
-                        t_s: t,
-                        detail: format!("{:?}", y.as_slice()),
-                    });
+            match self.judge(err, h, h_min, t, y, "state (DOP853 dense step)")? {
+                Verdict::Retry { h: h_retry } => {
+                    h = h_retry;
+                    continue;
                 }
-                continue;
+                Verdict::Accept { h_new } => self.h_next = Some(h_new),
             }
-            let fac11 = err.powf(EXPO1);
-            if err > 1.0 {
-                self.stats.rejected += 1;
-                h /= (fac11 / SAFE).min(1.0 / FAC1);
-                if h < h_min {
-                    return Err(SimError::StepSizeUnderflow {
-                        t_s: t,
-                        h_s: h,
-                        h_min_s: h_min,
-                    });
-                }
-                continue;
-            }
-            self.stats.accepted += 1;
-            self.fac_old = err.max(1e-4);
-            let fac = (fac11 / SAFE).clamp(1.0 / FAC2, 1.0 / FAC1);
-            self.h_next = Some((h / fac).min(self.h_max));
             let k13 = f.derivative(t + h, &y1);
             let [k1, _, _, _, _, k6, k7, k8, k9, k10, k11, k12] = k;
             let k14 = f.derivative(

@@ -41,6 +41,14 @@ pub struct Dop853Stats {
     pub evaluations: usize,
 }
 
+/// What [`Dop853::judge`] makes of a try.
+pub(super) enum Verdict {
+    /// Accepted; the next step's size.
+    Accept { h_new: f64 },
+    /// Rejected; try again with this size.
+    Retry { h: f64 },
+}
+
 /// An adaptive DOP853 integrator. It remembers its last step size, so that splitting an arc at
 /// many events costs no new step-size search.
 #[derive(Debug, Clone)]
@@ -52,15 +60,15 @@ pub struct Dop853 {
     /// Step budget per call of [`Dop853::integrate`].
     pub max_steps: usize,
     pub(super) h_next: Option<f64>,
-    pub(super) fac_old: f64,
+    fac_old: f64,
     /// Counters since creation.
     pub stats: Dop853Stats,
 }
 
-pub(super) const SAFE: f64 = 0.9;
-pub(super) const FAC1: f64 = 1.0 / 3.0;
-pub(super) const FAC2: f64 = 6.0;
-pub(super) const EXPO1: f64 = 1.0 / 8.0;
+const SAFE: f64 = 0.9;
+const FAC1: f64 = 1.0 / 3.0;
+const FAC2: f64 = 6.0;
+const EXPO1: f64 = 1.0 / 8.0;
 
 impl Dop853 {
     /// A new integrator with the given tolerances and maximum step (s).
@@ -177,47 +185,69 @@ impl Dop853 {
             }
             let hs = h * dir;
             let (y_new, err) = self.try_step(f, t, &y, &k1, hs);
-            if !err.is_finite() {
-                // NaN somewhere in the stages: shrink hard, give up below h_min.
-                self.stats.rejected += 1;
-                h *= 0.1;
-                if h < h_min {
-                    return Err(SimError::NonFinite {
-                        what: "state (DOP853)".into(),
-                        t_s: t,
-                        detail: format!("{:?}", y.as_slice()),
-                    });
-                }
-                continue;
-            }
-            let fac11 = err.powf(EXPO1);
-            if err <= 1.0 {
-                self.stats.accepted += 1;
-                self.fac_old = err.max(1e-4);
-                t = if landing { t1 } else { t + hs };
-                y = y_new;
-                let fac = (fac11 / SAFE).clamp(1.0 / FAC2, 1.0 / FAC1);
-                let h_new = (h / fac).min(self.h_max);
-                if landing {
-                    // Remember the unshortened step so the next arc starts at full size.
-                    self.h_next = Some(last_full_h.max(h_new).min(self.h_max));
-                    return Ok(y);
-                }
-                h = h_new;
-                k1 = f.derivative(t, &y);
-                self.stats.evaluations += 1;
-            } else {
-                self.stats.rejected += 1;
-                h /= (fac11 / SAFE).min(1.0 / FAC1);
-                if h < h_min {
-                    return Err(SimError::StepSizeUnderflow {
-                        t_s: t,
-                        h_s: h,
-                        h_min_s: h_min,
-                    });
+            match self.judge(err, h, h_min, t, &y, "state (DOP853)")? {
+                Verdict::Retry { h: h_retry } => h = h_retry,
+                Verdict::Accept { h_new } => {
+                    t = if landing { t1 } else { t + hs };
+                    y = y_new;
+                    if landing {
+                        // Remember the unshortened step so the next arc starts at full size.
+                        self.h_next = Some(last_full_h.max(h_new).min(self.h_max));
+                        return Ok(y);
+                    }
+                    h = h_new;
+                    k1 = f.derivative(t, &y);
+                    self.stats.evaluations += 1;
                 }
             }
         }
+    }
+
+    /// Hairer's step-size control on one try of size `h` (magnitude) with scaled error
+    /// `err`: accept (counted, with the next step size), or retry smaller (counted; a
+    /// non-finite error shrinks tenfold). Below `h_min` the retry is an error: `what` names
+    /// the state of a non-finite one.
+    pub(super) fn judge<const N: usize>(
+        &mut self,
+        err: f64,
+        h: f64,
+        h_min: f64,
+        t: f64,
+        y: &SVector<f64, N>,
+        what: &str,
+    ) -> Result<Verdict, SimError> {
+        if !err.is_finite() {
+            self.stats.rejected += 1;
+            // NaN somewhere in the stages: shrink hard, give up below h_min.
+            let h = h * 0.1;
+            if h < h_min {
+                return Err(SimError::NonFinite {
+                    what: what.into(),
+                    t_s: t,
+                    detail: format!("{:?}", y.as_slice()),
+                });
+            }
+            return Ok(Verdict::Retry { h });
+        }
+        let fac11 = err.powf(EXPO1);
+        if err > 1.0 {
+            self.stats.rejected += 1;
+            let h = h / (fac11 / SAFE).min(1.0 / FAC1);
+            if h < h_min {
+                return Err(SimError::StepSizeUnderflow {
+                    t_s: t,
+                    h_s: h,
+                    h_min_s: h_min,
+                });
+            }
+            return Ok(Verdict::Retry { h });
+        }
+        self.stats.accepted += 1;
+        self.fac_old = err.max(1e-4);
+        let fac = (fac11 / SAFE).clamp(1.0 / FAC2, 1.0 / FAC1);
+        Ok(Verdict::Accept {
+            h_new: (h / fac).min(self.h_max),
+        })
     }
 
     /// One DOP853 step of signed size `h` from (t, y) with k1 = f(t, y). Returns the 8th-order
