@@ -4,6 +4,7 @@
 mod mc_cmd;
 mod render_cmd;
 mod report_cmd;
+mod study_cmd;
 mod validate;
 mod validate_cmd;
 
@@ -88,6 +89,23 @@ enum Study {
         #[arg(long, default_value_t = 1962)]
         seed: u64,
     },
+    /// The IRU alignment test cases of seed 9.6.2.1 Appendix B: immediate-alignment rates
+    /// and thruster-inhibit delays of the star selection along its six orbits, beside the
+    /// seed's figures, with the heading bias that reproduces them estimated from them.
+    IruAlignment {
+        /// Limit-cycle phase draws per orbit (each draw is one 180-point orbit).
+        #[arg(long, default_value_t = 100)]
+        draws: usize,
+        /// Seed of the phase draws.
+        #[arg(long, default_value_t = 2029)]
+        seed: u64,
+        /// Fly this heading bias (deg, nose towards the orbit normal) instead of estimating it.
+        #[arg(long, allow_hyphen_values = true)]
+        heading_bias: Option<f64>,
+        /// Also write report.txt, timelines (SVG, CSV) and the bias fit (SVG) to this folder.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -110,14 +128,16 @@ fn main() -> ExitCode {
         }
         Command::Study {
             study: Study::AttitudeManeuvers { cases, seed },
-        } => {
-            if cases == 0 {
-                eprintln!("error: --cases must be at least 1");
-                return ExitCode::from(2);
-            }
-            print!("{}", gnc::study::run_study(cases, seed));
-            Ok(ExitCode::SUCCESS)
-        }
+        } => study_cmd::cmd_attitude_maneuvers(cases, seed),
+        Command::Study {
+            study:
+                Study::IruAlignment {
+                    draws,
+                    seed,
+                    heading_bias,
+                    out,
+                },
+        } => study_cmd::cmd_iru_alignment(draws, seed, heading_bias, out.as_deref()),
         Command::Validate { data } => validate_cmd::cmd_validate(data.as_deref()),
     };
     match result {

@@ -209,3 +209,47 @@ fn e2e_render_rejects_bad_options_with_status_2() {
         );
     }
 }
+
+#[test]
+fn e2e_study_iru_alignment_writes_report_and_timelines() {
+    let dir = scratch("study-iru");
+    let out = rvd(&[
+        "study",
+        "iru-alignment",
+        "--draws",
+        "4",
+        "--heading-bias",
+        "7.6",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let t = text(&out);
+    assert!(out.status.success(), "{t}");
+    assert!(t.contains("Heading bias given: 7.6 deg"), "{t}");
+    assert!(t.contains("B-1   galactic"), "{t}");
+    let report = std::fs::read_to_string(dir.join("report.txt")).unwrap();
+    assert!(report.contains("Fig. B-7"), "{report}");
+    let csv = std::fs::read_to_string(dir.join("timelines.csv")).unwrap();
+    // header + 6 orbits x 180 points
+    assert_eq!(csv.lines().count(), 1 + 6 * 180);
+    for fig in ["b-1", "b-2", "b-3", "b-4", "b-5", "b-6"] {
+        let svg = std::fs::read_to_string(dir.join(format!("timeline_{fig}.svg"))).unwrap();
+        assert!(svg.contains("<svg"), "{fig}");
+    }
+    // no fit asked for: no bias-fit plot
+    assert!(!dir.join("bias_fit.svg").exists());
+}
+
+#[test]
+fn e2e_study_iru_alignment_rejects_bad_options_with_status_2() {
+    for args in [
+        &["study", "iru-alignment", "--draws", "0"][..],
+        &["study", "iru-alignment", "--heading-bias", "NaN"][..],
+        &["study", "iru-alignment", "--heading-bias", "120"][..],
+    ] {
+        let out = rvd(args);
+        let t = text(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {t}");
+        assert!(t.contains("error:"), "{t}");
+    }
+}

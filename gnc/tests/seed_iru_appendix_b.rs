@@ -1,296 +1,179 @@
-//! Seed 9.6.2.1 Appendix B: IRU alignment test results. Reproduces the immediate-alignment
-//! rates of the five orbit geometries with the setup of Tables B-1 to B-4, the delayed
-//! sighting statistics, and the residual error of a two-star alignment.
+//! Seed 9.6.2.1 Appendix B: IRU alignment test results, through `gnc::study::iru_appendix_b`
+//! (the setup of Tables B-1 to B-4; see that module for the heading bias and why).
 //!
-//! Setup (part1 digest 7.2): three MMOS at yaw 0/120/240 deg in the body X-Y plane, 8.5 deg
-//! FOV radius, orbital rate 0.067 deg/s (the altitude follows from it: ~251 km), Sun and
-//! Moon fixed at (0, +-0.906, +-0.423), attitude roll -90 / pitch -90 / yaw 0 relative to
-//! the orbital-plane frame with a +-5 deg limit cycle at 0.012 / 0.008 / 0.170 deg/s,
-//! 0.5-min sampling, 180 points per orbit. The limit-cycle phases are not given: they are
-//! drawn at random (uniform), which is also how the sample's statistical error is measured
-//! (the spread of the percentage over draws is the error of one 180-point run, which is
-//! what the seed's figure is).
+//! * `val_appendix_b_centred_limit_cycle_misses_three_figures`: the literal reading (limit
+//!   cycle centred on Table B-4's attitude) reproduces B-3 and B-4 and not the other three.
+//! * `val_appendix_b_heading_bias_reproduces_the_five_figures`: the bias estimated from the
+//!   seed's figures and narrative reproduces all five within one run's error, and the FOV
+//!   radius fitted beside it is the seed's 8.5 deg.
+//! * `val_appendix_b_delays`, `val_appendix_b_fig_b7_area_scaling`: the delay statements
+//!   and Fig. B-7.
+//! * `seed_iru_two_star_alignment_residual`: the residual error of a two-star alignment.
 //!
-//! Outcome (see the report printed by `seed_iru_appendix_b_rates`): the equatorial and
-//! perpendicular-to-galactic orbits reproduce the seed within one run's statistical error;
-//! the galactic, perpendicular-to-ecliptic and perpendicular-to-equatorial orbits do not
-//! (differences of 12-15 points, 4-6 sigma). The geometry itself is confirmed by the seed's
-//! narrative (the forward sensor's Sun interference from about 7 to 22 min of the galactic
-//! orbit comes out at 8.5-23 min); the perpendicular-to-ecliptic case is marginal by
-//! construction (its orbit normal lies 1 deg from the Sun, so one side sensor sits at
-//! 30.0 deg from the Sun, exactly the exclusion angle, and the limit cycle decides). The
-//! variants tried (printed R1(-i), backward-looking X, other nodes for the polar orbit, no
-//! limit cycle) do not reproduce the five figures either (`diag_appendix_b_variants`), nor
-//! does the digest's "each orbit starts with the vehicle at the nominal attitude" read as
-//! the limit cycle at zero offset at t = 0 in each of its 8 sign combinations (galactic
-//! 45-55 %, perpendicular to ecliptic 27-32 %: `diag_appendix_b_nominal_start`). The
-//! test asserts the two orbits that agree, the five-orbit mean, and the delay statistics.
+//! `cargo run --release -- study iru-alignment` prints the full report.
 
-use gnc::constants::MU_EARTH;
-use gnc::io::{StarSighting, StarTrackerMount};
-use gnc::nav::iru::frames::{r1, r2, r3};
+use gnc::io::StarSighting;
 use gnc::nav::iru::{
-    AlignmentConfig, FinalCheck, SelectionConfig, SightingPlan, SkyState, StarTable,
-    measured_star_eci, mmos_mount, plan_sightings, two_star_alignment,
+    AlignmentConfig, FinalCheck, SightingPlan, StarTable, measured_star_eci, plan_sightings,
+    two_star_alignment,
 };
 use gnc::rng::SplitMix64;
-use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
+use gnc::study::iru_appendix_b::{
+    CHI2_95_4DOF, CHI2_95_5DOF, ESTIMATED_HEADING_BIAS_DEG, NOMINAL_ATTITUDE_DEG, ORBITS,
+    OrbitGeometry, OrbitStats, Setup, StudyConfig, StudyReport, run_study, seed_orbit_stats,
+};
+use nalgebra::UnitQuaternion;
+use std::sync::OnceLock;
 
 const CATALOG: &str = include_str!("../../data/stars/seed_appendix_a.csv");
-const U_DOT: f64 = 0.067; // deg/s
-const A_LC: f64 = 5.0; // deg
-const RATES: [f64; 3] = [0.012, 0.008, 0.170]; // roll, pitch, yaw deg/s
 
-fn mounts() -> Vec<StarTrackerMount> {
-    [0.0f64, 120.0, 240.0]
+fn table() -> StarTable {
+    let t = StarTable::from_csv_str(CATALOG).unwrap();
+    assert_eq!(t.stars.len(), 153);
+    t
+}
+
+/// The study with its defaults (100 draws, seed 2029), computed once for every test here.
+fn report() -> &'static StudyReport {
+    static REPORT: OnceLock<StudyReport> = OnceLock::new();
+    REPORT.get_or_init(|| {
+        let r = run_study(&table(), &StudyConfig::default());
+        println!("{r}");
+        r
+    })
+}
+
+fn z_scores(stats: &[OrbitStats]) -> Vec<f64> {
+    stats
         .iter()
-        .map(|e| mmos_mount(0.0, 0.0, e.to_radians()))
+        .zip(&ORBITS)
+        .filter_map(|(s, o)| s.z_vs(o.seed_pct))
         .collect()
 }
 
-/// Limit cycle of one axis: a triangle wave in +-A at `rate`, phase in [0, 1); returns
-/// (offset deg, rate deg/s).
-fn limit_cycle(t: f64, rate: f64, phase: f64) -> (f64, f64) {
-    let period = 4.0 * A_LC / rate;
-    let x = (t / period + phase).rem_euclid(1.0);
-    if x < 0.5 {
-        (-A_LC + 4.0 * A_LC * x, rate)
-    } else {
-        (3.0 * A_LC - 4.0 * A_LC * x, -rate)
+#[test]
+fn val_appendix_b_centred_limit_cycle_misses_three_figures() {
+    let r = report();
+    let z = z_scores(&r.centred);
+    let (chi2, _) = r.chi2();
+    println!("centred: z {z:.1?}, chi-square {chi2:.1} (5 dof, 95 % bound {CHI2_95_5DOF})");
+    // B-3 and B-4 agree; B-1, B-2 and B-5 do not: the reason the heading bias is needed
+    for (k, agrees) in [false, false, true, true, false].into_iter().enumerate() {
+        assert_eq!(
+            z[k].abs() <= 2.0,
+            agrees,
+            "{}: z {:.1}",
+            ORBITS[k].figure,
+            z[k]
+        );
     }
-}
-
-struct Orbit {
-    name: &'static str,
-    node_deg: f64,
-    incl_deg: f64,
-    seed_pct: Option<f64>,
-}
-
-const ORBITS: [Orbit; 6] = [
-    Orbit {
-        name: "galactic (B-1)",
-        node_deg: 281.0,
-        incl_deg: 62.0,
-        seed_pct: Some(33.2),
-    },
-    Orbit {
-        name: "perpendicular to ecliptic (B-2)",
-        node_deg: 180.0,
-        incl_deg: 67.0,
-        seed_pct: Some(42.2),
-    },
-    Orbit {
-        name: "perpendicular to galactic (B-3)",
-        node_deg: 101.0,
-        incl_deg: 28.0,
-        seed_pct: Some(49.4),
-    },
-    Orbit {
-        name: "equatorial (B-4)",
-        node_deg: 0.0,
-        incl_deg: 0.0,
-        seed_pct: Some(52.7),
-    },
-    Orbit {
-        name: "perpendicular to equatorial (B-5)",
-        node_deg: 0.0,
-        incl_deg: 90.0,
-        seed_pct: Some(59.5),
-    },
-    Orbit {
-        name: "ecliptic (B-6, i = 23 deg)",
-        node_deg: 0.0,
-        incl_deg: 23.0,
-        seed_pct: None,
-    },
-];
-
-struct Geometry {
-    node: f64,
-    incl: f64,
-    radius_m: f64,
-    sun: Vector3<f64>,
-}
-
-impl Geometry {
-    fn new(o: &Orbit) -> Self {
-        let n = U_DOT.to_radians();
-        Self {
-            node: o.node_deg.to_radians(),
-            incl: o.incl_deg.to_radians(),
-            radius_m: (MU_EARTH / (n * n)).cbrt(),
-            sun: Vector3::new(0.0, 0.906, 0.423).normalize(),
-        }
-    }
-    fn i2o(&self, t: f64) -> Matrix3<f64> {
-        r3((U_DOT * t).to_radians()) * r1(self.incl) * r3(self.node)
-    }
-    fn sky(&self, t: f64) -> SkyState {
-        SkyState {
-            r_eci_m: self.i2o(t).transpose() * Vector3::x() * self.radius_m,
-            sun_eci: self.sun,
-            moon_eci: -self.sun,
-        }
-    }
-    /// eci -> body with attitude angles (roll, pitch, yaw) in deg relative to the orbital
-    /// plane frame: O2B I2O.
-    fn attitude(&self, t: f64, angles_deg: [f64; 3]) -> UnitQuaternion<f64> {
-        let [roll, pitch, yaw] = angles_deg.map(f64::to_radians);
-        let o2b = r3(yaw) * r2(pitch) * r1(roll);
-        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(o2b * self.i2o(t)))
-    }
-}
-
-struct OrbitStats {
-    immediate_pct: f64,
-    delayed: usize,
-    not_possible: usize,
-    max_delay_s: f64,
-}
-
-fn run_orbit(
-    table: &StarTable,
-    mounts: &[StarTrackerMount],
-    geo: &Geometry,
-    phases: [f64; 3],
-    cfg: &SelectionConfig,
-) -> OrbitStats {
-    let (mut imm, mut delayed, mut none, mut max_delay) = (0, 0, 0, 0.0f64);
-    let nominal = [-90.0, -90.0, 0.0];
-    for k in 0..180 {
-        let t0 = 30.0 * k as f64;
-        let lc: Vec<(f64, f64)> = (0..3)
-            .map(|a| limit_cycle(t0, RATES[a], phases[a]))
-            .collect();
-        // attitude at t0 + tau with the thrusters inhibited: angles propagate linearly
-        let att = |t: f64| {
-            let tau = t - t0;
-            geo.attitude(t, [0, 1, 2].map(|a| nominal[a] + lc[a].0 + lc[a].1 * tau))
-        };
-        match plan_sightings(table, mounts, t0, att, |t| geo.sky(t), cfg) {
-            SightingPlan::Immediate { .. } => imm += 1,
-            SightingPlan::Delayed { delay_s, .. } => {
-                delayed += 1;
-                max_delay = max_delay.max(delay_s);
-            }
-            SightingPlan::NotPossible => none += 1,
-        }
-    }
-    OrbitStats {
-        immediate_pct: 100.0 * imm as f64 / 180.0,
-        delayed,
-        not_possible: none,
-        max_delay_s: max_delay,
-    }
+    assert!(chi2 > 3.0 * CHI2_95_5DOF, "{chi2}");
 }
 
 #[test]
-fn seed_iru_appendix_b_rates() {
-    let table = StarTable::from_csv_str(CATALOG).unwrap();
-    assert_eq!(table.stars.len(), 153);
-    let mounts = mounts();
-    let cfg = SelectionConfig::default();
-    let draws = 200;
+fn val_appendix_b_heading_bias_reproduces_the_five_figures() {
+    let r = report();
+    let fit = r
+        .fit
+        .as_ref()
+        .expect("the default study estimates the bias");
     println!(
-        "Appendix B immediate-alignment rates, {draws} random limit-cycle phasings x 180 points per orbit:"
+        "heading bias: figures alone {:.1} deg ({:.1} to {:.1}); with the narrative {:.1} deg ({:.1} to {:.1})",
+        fit.figures_bias_deg,
+        fit.figures_interval_deg.0,
+        fit.figures_interval_deg.1,
+        fit.bias_deg,
+        fit.interval_deg.0,
+        fit.interval_deg.1
     );
+    assert!((6.0..=12.0).contains(&fit.figures_bias_deg), "{fit:?}");
+    assert!(
+        fit.interval_deg.0 < fit.bias_deg && fit.bias_deg < fit.interval_deg.1,
+        "{fit:?}"
+    );
+    // the documented estimate is what the default study finds
+    assert!(
+        (fit.bias_deg - ESTIMATED_HEADING_BIAS_DEG).abs() < 0.05,
+        "estimate {:.2} deg, ESTIMATED_HEADING_BIAS_DEG {ESTIMATED_HEADING_BIAS_DEG}",
+        fit.bias_deg
+    );
+    // chi-square falls by more than an order of magnitude from the centred reading
+    let best = fit.curve.iter().map(|p| p.chi2).fold(f64::MAX, f64::min);
+    assert!(fit.curve[0].chi2 > 10.0 * best);
+
+    let z = z_scores(&r.biased);
+    let (_, chi2) = r.chi2();
     println!(
-        "  orbit                                  seed %   mean %   1-run sd %   max delay [min]  not possible"
+        "at {:.1} deg: z {z:.1?}, chi-square {chi2:.1} (4 dof, 95 % bound {CHI2_95_4DOF})",
+        r.bias_deg
     );
-    let mut means = Vec::new();
-    for o in &ORBITS {
-        let geo = Geometry::new(o);
-        let mut g = SplitMix64::new(2029);
-        let (mut s, mut s2, mut maxd, mut np) = (0.0, 0.0, 0.0f64, 0usize);
-        for _ in 0..draws {
-            let st = run_orbit(
-                &table,
-                &mounts,
-                &geo,
-                [g.uniform(), g.uniform(), g.uniform()],
-                &cfg,
-            );
-            s += st.immediate_pct;
-            s2 += st.immediate_pct * st.immediate_pct;
-            maxd = maxd.max(st.max_delay_s);
-            np += st.not_possible;
-            let _ = st.delayed;
-        }
-        let mean = s / draws as f64;
-        let sd = (s2 / draws as f64 - mean * mean).max(0.0).sqrt();
-        println!(
-            "  {:<38} {:>6}   {mean:>6.1}   {sd:>8.1}       {:>6.1}          {np}",
-            o.name,
-            o.seed_pct.map_or("-".to_string(), |p| format!("{p:.1}")),
-            maxd / 60.0
-        );
-        means.push((o, mean, sd));
-    }
-    let mut within = 0;
-    let (mut sum_seed, mut sum_ours) = (0.0, 0.0);
-    for (o, mean, sd) in &means {
-        if let Some(p) = o.seed_pct {
-            // The seed's figure is one 180-point run: compare at 2 sigma of one run plus
-            // the error of our mean.
-            let tol = 2.0 * (sd * sd + sd * sd / draws as f64).sqrt();
-            let ok = (mean - p).abs() <= tol;
-            within += usize::from(ok);
-            sum_seed += p;
-            sum_ours += mean;
-            println!(
-                "  {:<38} difference {:+5.1} points = {:+4.1} sigma of one run: {}",
-                o.name,
-                mean - p,
-                (mean - p) / sd,
-                if ok { "within" } else { "OUTSIDE" }
-            );
-            if o.name.starts_with("equatorial") || o.name.starts_with("perpendicular to galactic") {
-                assert!(ok, "{}: {mean:.1} vs seed {p}", o.name);
-            }
-        }
-    }
-    println!(
-        "  {within} of 5 within the statistical error; five-orbit mean {:.1} % vs seed {:.1} %",
-        sum_ours / 5.0,
-        sum_seed / 5.0
-    );
-    assert!((sum_ours - sum_seed).abs() / 5.0 < 4.0);
+    assert!(z.iter().all(|z| z.abs() <= 2.0), "{z:?}");
+    assert!(chi2 < CHI2_95_4DOF, "{chi2}");
+    // the FOV radius is not fitted, yet the figures pick the seed's 8.5 deg at this bias
+    assert_eq!(r.recovered_fov_deg(), 8.5, "{:?}", r.fov_curve);
+
+    // the narrative's 25-35 min gap (the forward sensor finds nothing) never happens
+    // centred and is common at the bias
+    let [n0, n1] = &r.narrative;
+    assert_eq!(n0.sparse_gap, 0, "{n0:?}");
+    assert!(n1.sparse_gap * 10 >= n1.runs, "{n1:?}");
+    assert!(n1.all_three >= n0.all_three, "{n0:?} {n1:?}");
 }
 
 /// Seed App. B: "there were no instances in which the delay exceeded the ten minutes
 /// allowed"; the worst-case share of trials needing a thruster inhibit about 67 %.
 #[test]
-fn seed_iru_appendix_b_delays() {
-    let table = StarTable::from_csv_str(CATALOG).unwrap();
-    let mounts = mounts();
-    let cfg = SelectionConfig::default();
-    let mut g = SplitMix64::new(62);
-    let (mut total, mut none, mut delayed, mut worst_inhibit) = (0usize, 0usize, 0usize, 0.0f64);
-    for o in ORBITS.iter().take(5) {
-        let geo = Geometry::new(o);
-        let mut d_orbit = 0usize;
-        let runs = 20;
-        for _ in 0..runs {
-            let st = run_orbit(
-                &table,
-                &mounts,
-                &geo,
-                [g.uniform(), g.uniform(), g.uniform()],
-                &cfg,
-            );
-            total += 180;
-            none += st.not_possible;
-            delayed += st.delayed;
-            d_orbit += st.delayed + st.not_possible;
-            assert!(st.max_delay_s <= cfg.max_delay_s);
-        }
-        worst_inhibit = worst_inhibit.max(100.0 * d_orbit as f64 / (180 * runs) as f64);
+fn val_appendix_b_delays() {
+    let r = report();
+    for (label, stats) in [("centred", &r.centred), ("bias", &r.biased)] {
+        let points: usize = stats.iter().map(|s| 180 * s.runs).sum();
+        let none: usize = stats.iter().map(|s| s.not_possible).sum();
+        let worst_inhibit = stats[..5]
+            .iter()
+            .map(|s| 100.0 - s.mean_pct)
+            .fold(0.0f64, f64::max);
+        println!(
+            "{label}: {none} of {points} points find no pair within 10 min; worst orbit needs an inhibit in {worst_inhibit:.1} % of trials (seed: about 67 %)"
+        );
+        assert!(stats.iter().all(|s| s.max_delay_s <= 600.0));
+        assert!((none as f64) < 1e-3 * points as f64, "{none}");
     }
-    println!(
-        "App. B delays: {delayed} of {total} points need a thruster inhibit (<= 10 min), {none} find no pair within 10 min; worst orbit needs an inhibit in {worst_inhibit:.1} % of trials (seed: about 67 %)"
+    let worst = r.biased[..5]
+        .iter()
+        .map(|s| 100.0 - s.mean_pct)
+        .fold(0.0f64, f64::max);
+    assert!((worst - 66.8).abs() < 6.0, "{worst}");
+}
+
+/// Fig. B-7: with the FOV radius reduced from 8.5 to 5.0 deg the immediate percentage of
+/// the orbit perpendicular to the ecliptic scales roughly with the FOV area at the bias (not
+/// centred), and the average delay grows strongly.
+#[test]
+fn val_appendix_b_fig_b7_area_scaling() {
+    let r = report();
+    let [centred, biased] = &r.fov_scaling;
+    let area = biased.area_ratio(8.5);
+    for (label, s) in [("centred", centred), ("bias", biased)] {
+        println!(
+            "Fig. B-7 {label}: immediate {:.1} % -> {:.1} % (ratio {:.2}, area ratio {area:.2}); mean delay ratio {:.2} (inverse area {:.2})",
+            s.full.mean_pct,
+            s.reduced.mean_pct,
+            s.pct_ratio(),
+            s.delay_ratio(),
+            1.0 / area
+        );
+    }
+    assert!(
+        (biased.pct_ratio() - area).abs() < 0.1,
+        "{}",
+        biased.pct_ratio()
     );
-    assert!((none as f64) < 1e-3 * total as f64);
+    assert!(
+        (centred.pct_ratio() - area).abs() > 0.1,
+        "{}",
+        centred.pct_ratio()
+    );
+    assert!(biased.delay_ratio() > 2.0, "{}", biased.delay_ratio());
 }
 
 /// Residual error of a two-star alignment: the full sequence (star selection, auto-optics
@@ -299,11 +182,12 @@ fn seed_iru_appendix_b_delays() {
 /// equatorial App. B orbit.
 #[test]
 fn seed_iru_two_star_alignment_residual() {
-    let table = StarTable::from_csv_str(CATALOG).unwrap();
-    let mounts = mounts();
-    let sel = SelectionConfig::default();
+    let table = table();
+    let setup = Setup::default();
+    let mounts = setup.mounts();
+    let sel = setup.selection;
     let acfg = AlignmentConfig::default();
-    let geo = Geometry::new(&ORBITS[3]);
+    let geo = OrbitGeometry::new(&ORBITS[3]);
     for (label, sigma_track) in [
         ("1 arcmin (requirement)", 1.0f64 / 60.0),
         ("30 arcsec (track mode)", 0.5 / 60.0),
@@ -311,13 +195,14 @@ fn seed_iru_two_star_alignment_residual() {
         let sigma = sigma_track.to_radians();
         let mut g = SplitMix64::new(7);
         let (mut n, mut sum2, mut sum2_axis, mut star_fail, mut reacq_fail) =
-            (0usize, 0.0, Vector3::zeros(), 0usize, 0usize);
+            (0usize, 0.0, nalgebra::Vector3::zeros(), 0usize, 0usize);
         let mut checks = [0usize; 3];
         for k in 0..2000 {
             let t0 = 30.0 * (k % 180) as f64;
             let ph = [g.uniform(), g.uniform(), g.uniform()];
-            let ang =
-                [0, 1, 2].map(|a| [-90.0, -90.0, 0.0][a] + limit_cycle(t0, RATES[a], ph[a]).0);
+            let ang: [f64; 3] = std::array::from_fn(|a| {
+                NOMINAL_ATTITUDE_DEG[a] + setup.limit_cycle(a, t0, ph[a]).0
+            });
             let q_true = geo.attitude(t0, ang);
             let q_hat = UnitQuaternion::from_scaled_axis(g.normal3() * (1.0f64 / 3.0).to_radians())
                 * q_true;
@@ -389,84 +274,51 @@ fn seed_iru_two_star_alignment_residual() {
     }
 }
 
+/// The search behind the module docs' claim that the heading bias is the only family of
+/// sensor-triad orientations that fits the five figures: random orientations of the body
+/// (Haar-uniform Euler angles), no limit cycle, one run per orbit; prints the best fits
+/// with the angles of their sensors from the orbit normal (the centred layout: 90, 30,
+/// 150 deg; the biased: about 82, 38, 158 deg).
 #[test]
-#[ignore = "diagnostic"]
-fn diag_appendix_b_variants() {
-    let table = StarTable::from_csv_str(CATALOG).unwrap();
-    let cfg = SelectionConfig::default();
-    // variants: (name, inclination sign, forward sign (mount yaw offset 180), node override for perp-equatorial)
-    for (name, isign, back, node_pe) in [
-        ("baseline", 1.0, false, 0.0f64),
-        ("R1(-i)", -1.0, false, 0.0),
-        ("backward", 1.0, true, 0.0),
-        ("R1(-i) backward", -1.0, true, 0.0),
-        ("pe node 10", 1.0, false, 10.0),
-        ("pe node 100", 1.0, false, 100.0),
-        ("pe node 180", 1.0, false, 180.0),
-    ] {
-        let mounts: Vec<_> = [0.0f64, 120.0, 240.0]
+#[ignore = "diagnostic: cargo test --release -p gnc --test seed_iru_appendix_b -- --ignored --nocapture"]
+fn diag_appendix_b_random_triad_orientations() {
+    let table = table();
+    let mut g = SplitMix64::new(20_000);
+    let mut fits = Vec::new();
+    for _ in 0..3000 {
+        let roll = g.uniform_in(-180.0, 180.0);
+        let pitch = g.uniform_in(-1.0, 1.0).asin().to_degrees();
+        let yaw = g.uniform_in(-180.0, 180.0);
+        let setup = Setup {
+            nominal_deg: [roll, pitch, yaw],
+            deadband_deg: 0.0,
+            ..Default::default()
+        };
+        let st = seed_orbit_stats(&table, &setup, &[[0.0; 3]]);
+        // one run each: compare with the seed's scatter of about 3 points per figure
+        let chi2: f64 = st
             .iter()
-            .map(|e| mmos_mount(0.0, 0.0, (e + if back { 180.0 } else { 0.0 }).to_radians()))
+            .zip(&ORBITS)
+            .map(|(s, o)| ((s.mean_pct - o.seed_pct.unwrap()) / 3.0).powi(2))
+            .sum();
+        fits.push((chi2, setup.nominal_deg));
+    }
+    fits.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let geo = OrbitGeometry::new(&ORBITS[3]);
+    for (chi2, ang) in fits.iter().take(12) {
+        let q = geo.attitude(0.0, *ang);
+        let h = geo.i2o(0.0).transpose().column(2).into_owned();
+        let colat: Vec<f64> = Setup::default()
+            .mounts()
+            .iter()
+            .map(|m| {
+                let s = gnc::nav::iru::selection::boresight_eci(m, &q);
+                s.dot(&h).clamp(-1.0, 1.0).acos().to_degrees()
+            })
             .collect();
-        let mut line = format!("{name:<16}");
-        for (k, o) in ORBITS.iter().enumerate() {
-            let mut geo = Geometry::new(o);
-            geo.incl *= isign;
-            if k == 4 {
-                geo.node = node_pe.to_radians();
-            }
-            let mut g = SplitMix64::new(1);
-            let n = 40;
-            let mut s = 0.0;
-            for _ in 0..n {
-                s += run_orbit(
-                    &table,
-                    &mounts,
-                    &geo,
-                    [g.uniform(), g.uniform(), g.uniform()],
-                    &cfg,
-                )
-                .immediate_pct;
-            }
-            line += &format!(" {:6.1}", s / n as f64);
-        }
-        // galactic: forward-sensor sun window
-        let geo = Geometry::new(&ORBITS[0]);
-        let mut geo = geo;
-        geo.incl *= isign;
-        let mut w = vec![];
-        for k in 0..180 {
-            let t = 30.0 * k as f64;
-            let q = geo.attitude(t, [-90.0, -90.0, 0.0]);
-            let s = gnc::nav::iru::selection::boresight_eci(&mounts[0], &q);
-            if s.dot(&geo.sun).acos().to_degrees() < 30.0 {
-                w.push(t / 60.0);
-            }
-        }
-        line += &format!("   sun window {:?}-{:?} min", w.first(), w.last());
-        println!("{line}");
+        println!(
+            "chi2 {chi2:5.1}  (roll, pitch, yaw) = ({:7.1}, {:6.1}, {:7.1})  sensors from the orbit normal {:.0} / {:.0} / {:.0} deg",
+            ang[0], ang[1], ang[2], colat[0], colat[1], colat[2]
+        );
     }
-}
-
-#[test]
-#[ignore = "diagnostic"]
-fn diag_appendix_b_nominal_start() {
-    // "Each orbit starts with the vehicle at the nominal attitude": the limit cycle at zero
-    // offset at t = 0, each axis moving + or - (8 sign combinations).
-    let table = StarTable::from_csv_str(CATALOG).unwrap();
-    let cfg = SelectionConfig::default();
-    let mounts = mounts();
-    for signs in 0..8u32 {
-        let ph: [f64; 3] = std::array::from_fn(|a| if signs & (1 << a) == 0 { 0.25 } else { 0.75 });
-        let mut line = format!("{ph:?}");
-        for o in &ORBITS {
-            let geo = Geometry::new(o);
-            line += &format!(
-                " {:6.1}",
-                run_orbit(&table, &mounts, &geo, ph, &cfg).immediate_pct
-            );
-        }
-        println!("{line}");
-    }
-    println!("seed               33.2   42.2   49.4   52.7   59.5      -");
 }
