@@ -43,11 +43,16 @@ pub struct Summary {
     /// Part of `wall_time_s` spent in the flight software: sensor models and navigation (s).
     #[serde(default)]
     pub fsw_wall_time_s: f64,
-    /// Part of `fsw_wall_time_s` spent in navigation: sensor models, the inertial, orbit,
-    /// relative and docking navigation and the IRU alignment, without guidance and control
-    /// (s).
+    /// Part of `fsw_wall_time_s` spent in navigation: the inertial, orbit, relative and
+    /// docking navigation and the IRU alignment, without the sensor models and without
+    /// guidance and control (s).
     #[serde(default)]
     pub nav_wall_time_s: f64,
+    /// Part of `fsw_wall_time_s` spent in the sensor models (the simulated hardware the
+    /// navigation reads: IMU, radar, docking sensor, beacons, horizon sensor, star
+    /// trackers) (s).
+    #[serde(default)]
+    pub sensor_wall_time_s: f64,
     /// Part of `wall_time_s` spent writing the navigation telemetry (s).
     #[serde(default)]
     pub nav_telemetry_wall_time_s: f64,

@@ -208,6 +208,7 @@ fn execute(
         wall_time_s: wall.elapsed().as_secs_f64(),
         fsw_wall_time_s: fsw.as_ref().map_or(0.0, |f| f.wall_time_s()),
         nav_wall_time_s: fsw.as_ref().map_or(0.0, |f| f.nav_wall_time_s()),
+        sensor_wall_time_s: fsw.as_ref().map_or(0.0, |f| f.sensor_wall_time_s()),
         nav_telemetry_wall_time_s: fsw.as_ref().map_or(0.0, |f| f.telemetry_wall_time_s()),
         nav: fsw.as_ref().map(|f| f.summary(&vehicles)),
         control: fsw.as_ref().and_then(|f| {

@@ -44,15 +44,16 @@ fn chain(s1: f64, c: [f64; 3], d: [f64; 3], p_far: bool) -> Option<(f64, f64, f6
 pub fn range_solutions(c: [f64; 3], d: [f64; 3], p_far: bool, tol_m: f64) -> Vec<[f64; 3]> {
     let sin13 = (1.0 - c[0] * c[0]).max(1e-300).sqrt();
     let r_m = d[0] / sin13;
-    let n = 400;
-    let mut grid: Vec<f64> = (0..=n).map(|k| r_m * k as f64 / n as f64).collect();
-    grid.extend((1..60).map(|k| r_m * 0.8f64.powi(k)));
-    grid.sort_by(f64::total_cmp);
+    let grid = scan_grid(r_m);
     let mut out: Vec<[f64; 3]> = Vec::new();
     let f = |s: f64| chain(s, c, d, p_far);
+    // each grid value is evaluated once and serves as the end of one cell and the start of
+    // the next
+    let mut f_prev = f(grid[0]);
     for pair in grid.windows(2) {
         let (a, b) = (pair[0], pair[1]);
-        let (Some(fa), Some(fb)) = (f(a), f(b)) else {
+        let f_next = f(b);
+        let (Some(fa), Some(fb)) = (std::mem::replace(&mut f_prev, f_next), f_next) else {
             continue;
         };
         if fa.0 == 0.0 {
@@ -83,6 +84,34 @@ pub fn range_solutions(c: [f64; 3], d: [f64; 3], p_far: bool, tol_m: f64) -> Vec
         }
     }
     out
+}
+
+/// Points of the scan grid: 400 equal steps over [0, r_m] and `r_m 0.8^k`, k = 1..59.
+const GRID_LINEAR: usize = 400;
+const GRID_GEOMETRIC: usize = 59;
+
+/// The scan grid of [`range_solutions`] in ascending order: the linear points merged with
+/// the geometric ones (both already sorted, so no sort is needed; equal values keep their
+/// multiplicity).
+fn scan_grid(r_m: f64) -> [f64; GRID_LINEAR + 1 + GRID_GEOMETRIC] {
+    let n = GRID_LINEAR as f64;
+    let linear = |k: usize| r_m * k as f64 / n;
+    // ascending: 0.8^59 .. 0.8^1
+    let geometric = |j: usize| r_m * 0.8f64.powi((GRID_GEOMETRIC - j) as i32);
+    let mut grid = [0.0; GRID_LINEAR + 1 + GRID_GEOMETRIC];
+    let (mut i, mut j) = (0usize, 0usize);
+    for g in &mut grid {
+        let take_linear =
+            j >= GRID_GEOMETRIC || (i <= GRID_LINEAR && linear(i).total_cmp(&geometric(j)).is_le());
+        if take_linear {
+            *g = linear(i);
+            i += 1;
+        } else {
+            *g = geometric(j);
+            j += 1;
+        }
+    }
+    grid
 }
 
 /// Nearest rotation (polar decomposition by SVD) of a 3 x 3 matrix.
@@ -126,12 +155,19 @@ pub fn rotation_angles(m: &Matrix3<f64>) -> Vector3<f64> {
     Vector3::new(g1, g2, g3)
 }
 
+/// Gauss-Newton step below which [`refine_pose`] stops: 1e-9 (m for the position, rad for
+/// the rotation), five orders of magnitude under the docking sensor's noise (its forward
+/// differences do not let the step fall much further: with 1e-12 it ran 7 of its 8
+/// iterations on average).
+pub const REFINE_STEP_TOL: f64 = 1e-9;
+
 /// Least-squares pose refinement [RECON, the digest's "solve the Wahba problem over all 3
 /// or 4 sources"]: Gauss-Newton on the angular residuals of every identified source, with
 /// unknowns the position of source 1 `t` (shuttle axes) and a rotation increment of
 /// `m_s_to_t`; sources at `t + M^T p_i`. Returns the refined pose, the RMS angular
 /// residual (rad) and the 6 x 6 normal-matrix inverse (multiply by sigma^2 for the
-/// covariance of (t, rotation)).
+/// covariance of (t, rotation)). The iteration stops when the step is below
+/// [`REFINE_STEP_TOL`] (at most 8 iterations).
 #[must_use]
 pub fn refine_pose(
     los: &[Vector3<f64>],
@@ -190,7 +226,7 @@ pub fn refine_pose(
         let (tn, mn) = apply(&t, &m, &dx);
         t = tn;
         m = mn;
-        if dx.norm() < 1e-12 {
+        if dx.norm() < REFINE_STEP_TOL {
             break;
         }
     }
@@ -211,4 +247,21 @@ fn apply(t: &Vector3<f64>, m: &Matrix3<f64>, dx: &SVector<f64, 6>) -> (Vector3<f
     let dphi = Vector3::new(dx[3], dx[4], dx[5]);
     let rot = nalgebra::Rotation3::new(dphi).into_inner();
     (t + Vector3::new(dx[0], dx[1], dx[2]), m * rot)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scan_grid_is_the_sorted_union_of_its_two_sequences() {
+        for r_m in [1e-3, 0.7, 15.0, 1234.5] {
+            let mut sorted: Vec<f64> = (0..=GRID_LINEAR)
+                .map(|k| r_m * k as f64 / GRID_LINEAR as f64)
+                .collect();
+            sorted.extend((1..=GRID_GEOMETRIC as i32).map(|k| r_m * 0.8f64.powi(k)));
+            sorted.sort_by(f64::total_cmp);
+            assert_eq!(scan_grid(r_m).to_vec(), sorted, "{r_m}");
+        }
+    }
 }

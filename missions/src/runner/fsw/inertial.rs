@@ -74,6 +74,9 @@ pub(crate) struct InertialNav {
     precision: PrecisionConfig,
     accel_threshold_m_s2: f64,
     anchor: Anchor,
+    /// A burn ended since the anchor was last moved: the next [`Self::w_at`] moves it to
+    /// the onboard state first.
+    reanchor_pending: bool,
     /// IMU cycles accepted and rejected (by reason).
     pub counters: MarkCounters,
     /// How the last cycle advanced the state.
@@ -106,6 +109,7 @@ impl InertialNav {
                 v: init.v_eci_mps,
                 w: w0,
             },
+            reanchor_pending: false,
             counters: MarkCounters::default(),
             last_cycle: CycleKind::Start,
             used_delta_v: false,
@@ -255,47 +259,61 @@ impl InertialNav {
     }
 
     /// The orbiter's W at `t_s` (extrapolated from the anchor, which then moves to `t_s`).
+    /// After a burn ([`Self::reanchor`]) the anchor first moves to the onboard state, its W
+    /// extrapolated there along the anchor's coast.
     pub fn w_at(&mut self, t_s: f64) -> Result<Matrix6<f64>, MissionError> {
-        let a = self.anchor;
-        if (t_s - a.t_s).abs() > 1e-9 {
-            let mut w = a.w;
-            let out = precision_extrapolate_w(
-                self.mu,
-                &self.gravity,
-                &self.precision,
-                a.r,
-                a.v,
-                a.t_s,
-                t_s,
-                &mut w,
-                0,
-            )
-            .map_err(nav_err(t_s, "extrapolation of the orbiter's W"))?;
+        if self.reanchor_pending {
+            self.reanchor_pending = false;
+            let s = self.nav.state();
+            let w = self.extrapolate_anchor(s.t_s)?.w;
             self.anchor = Anchor {
-                t_s,
-                r: out.r_eci,
-                v: out.v_eci,
+                t_s: s.t_s,
+                r: s.r_eci_m,
+                v: s.v_eci_mps,
                 w,
             };
         }
+        self.anchor = self.extrapolate_anchor(t_s)?;
         Ok(self.anchor.w)
     }
 
-    /// After a burn: the anchor moves to the current onboard state (keeping its W).
-    pub fn reanchor(&mut self) -> Result<(), MissionError> {
-        let s = self.nav.state();
-        let w = self.w_at(s.t_s)?;
-        self.anchor = Anchor {
-            t_s: s.t_s,
-            r: s.r_eci_m,
-            v: s.v_eci_mps,
+    /// The anchor extrapolated to `t_s` along its coast (itself when already there).
+    fn extrapolate_anchor(&self, t_s: f64) -> Result<Anchor, MissionError> {
+        let a = self.anchor;
+        if (t_s - a.t_s).abs() <= 1e-9 {
+            return Ok(a);
+        }
+        let mut w = a.w;
+        let out = precision_extrapolate_w(
+            self.mu,
+            &self.gravity,
+            &self.precision,
+            a.r,
+            a.v,
+            a.t_s,
+            t_s,
+            &mut w,
+            0,
+        )
+        .map_err(nav_err(t_s, "extrapolation of the orbiter's W"))?;
+        Ok(Anchor {
+            t_s,
+            r: out.r_eci,
+            v: out.v_eci,
             w,
-        };
-        Ok(())
+        })
+    }
+
+    /// After a burn: the anchor moves to the onboard state, keeping its W, at the next
+    /// [`Self::w_at`] (the jet pulses of the proximity phases end every few seconds; W is
+    /// only needed at a record or a navigation mark).
+    pub fn reanchor(&mut self) {
+        self.reanchor_pending = true;
     }
 
     /// Replace the W (from the relative filter's orbiter rows) at the current state.
     pub fn set_w(&mut self, w: Matrix6<f64>) {
+        self.reanchor_pending = false;
         let s = self.nav.state();
         self.anchor = Anchor {
             t_s: s.t_s,

@@ -429,11 +429,17 @@ impl Fsw {
         self.wall.saturating_sub(self.telemetry_wall).as_secs_f64()
     }
 
-    /// Wall-clock time spent in navigation so far (sensor models, inertial, orbit, relative
-    /// and docking navigation, IRU alignment; without guidance and control and without
-    /// writing telemetry), s.
+    /// Wall-clock time spent in navigation so far (the flight software's inertial, orbit,
+    /// relative and docking navigation and IRU alignment; without the sensor models, without
+    /// guidance and control and without writing telemetry), s.
     pub fn nav_wall_time_s(&self) -> f64 {
         self.nav_wall.as_secs_f64()
+    }
+
+    /// Wall-clock time spent in the sensor models (the simulated IMU, radar, docking sensor,
+    /// beacons, horizon sensor and star trackers) so far, s.
+    pub fn sensor_wall_time_s(&self) -> f64 {
+        self.sensors.wall.as_secs_f64()
     }
 
     /// Wall-clock time spent writing the navigation telemetry so far, s.
@@ -463,11 +469,21 @@ impl Fsw {
         vehicles: &[VehicleSim],
         recorder: &mut Recorder,
     ) -> Result<FswCommands, FswError> {
-        let nav_start = Instant::now();
-        let telemetry_before = self.telemetry_wall;
+        // The truth harness and the IMU model (simulated hardware) first, timed as sensors.
+        let sensor_start = Instant::now();
         let t_s = t.secs();
         let dt = t - self.t_prev;
         let truth = Truth::take(vehicles, self.orbiter, self.target);
+        let imu_sample = if self.settings.mode != NavigationMode::Truth && dt > SimTime::ZERO {
+            self.sensors
+                .imu_sample(t_s, dt.secs(), &self.prev_truth, &truth)
+        } else {
+            None
+        };
+        let nav_start = Instant::now();
+        self.sensors.wall += nav_start - sensor_start;
+        let telemetry_before = self.telemetry_wall;
+        let sensors_before = self.sensors.wall;
         self.cycles += 1;
         let dv_total_before = self.inertial.delta_v_total_eci();
         // What the control laws see of the cycle: the IMU's delta-v and rate (mode "truth":
@@ -496,10 +512,7 @@ impl Fsw {
                     .relative
                     .as_ref()
                     .is_some_and(RelativeChannel::estimates_orbiter);
-                if let Some(s) = self
-                    .sensors
-                    .imu_sample(t_s, dt.secs(), &self.prev_truth, &truth)
-                {
+                if let Some(s) = imu_sample {
                     self.inertial.step(&s, powered, provided)?;
                     sensed.omega_body = self.inertial.rate_body(&s);
                 }
@@ -507,14 +520,15 @@ impl Fsw {
             }
             let maneuver_done = self.was_powered && !self.inertial.used_delta_v;
             if maneuver_done {
-                self.inertial.reanchor()?;
+                self.inertial.reanchor();
             }
             self.was_powered = self.inertial.used_delta_v;
             let record = t >= self.next_record || t >= self.end;
             let long = dt > self.settings.cycle;
             if let Some(rel) = self.relative.as_mut() {
-                if maneuver_done || rel.needs_cycle(t, record, &self.inertial, long) {
-                    rel.on_cycle(t_s, &mut self.inertial, maneuver_done)?;
+                rel.note_thrust(t_s, &self.inertial, maneuver_done);
+                if rel.needs_cycle(t, record, long) {
+                    rel.on_cycle(t_s, &mut self.inertial)?;
                 }
                 if rel.radar_due(t) {
                     let com = vehicles[self.orbiter].mass_properties().com_body_m;
@@ -541,7 +555,8 @@ impl Fsw {
         self.docking_frame(t, &sensed, &truth, vehicles, recorder)?;
         self.nav_wall += nav_start
             .elapsed()
-            .saturating_sub(self.telemetry_wall.saturating_sub(telemetry_before));
+            .saturating_sub(self.telemetry_wall.saturating_sub(telemetry_before))
+            .saturating_sub(self.sensors.wall.saturating_sub(sensors_before));
         let commands = self.control_cycle(t, mission, &sensed, &truth, vehicles, recorder)?;
         self.t_prev = t;
         self.prev_truth = truth;

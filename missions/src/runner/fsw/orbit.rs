@@ -31,6 +31,7 @@ use gnc::nav::{MarkCounters, MarkOutcome};
 use nalgebra::{Vector3, Vector6};
 use serde::Serialize;
 use sim::time::SimTime;
+use std::time::Instant;
 use vehicles::sensors::Sky;
 use vehicles::sensors::stations::GroundStation;
 
@@ -206,11 +207,13 @@ impl OrbitChannel {
         {
             // Every station's reply is drawn (the stream stays independent of the
             // navigation); the flight software interrogates those it predicts in view.
+            let start = Instant::now();
             let replies: Vec<_> = self
                 .stations
                 .iter()
                 .map(|g| b.interrogate(t_s, g, &o.r_eci, &o.v_eci, sky.gmst_rad))
                 .collect();
+            sensors.wall += start.elapsed();
             for (k, m) in replies.iter().enumerate() {
                 let site = self.nav.config.sites[k];
                 let g = beacon_geometry(
@@ -263,7 +266,9 @@ impl OrbitChannel {
                 && psi.abs() <= fov
                 && horizon_eci.dot(&sky.sun_dir_eci) > 0.0
             {
+                let start = Instant::now();
                 let m = h.sample(t_s, phi, &o.r_eci, &o.q_eci_to_body, sky);
+                sensors.wall += start.elapsed();
                 self.counts.horizon_frames += 1;
                 let out = self.nav.incorporate_horizon(&m, &mount, &q);
                 self.counts.horizon_marks.record(&out);

@@ -9,10 +9,12 @@
 //! radar searches again at the coast cycle.
 //!
 //! One onboard state per vehicle: with options C and D the filter's orbiter state *is* the
-//! inertial navigation's while coasting (copied to it every cycle); during burns the inertial
-//! navigation's average-g state (which sees the sensed delta-v) replaces the filter's. With
-//! options A and B the filter does not estimate the orbiter: its orbiter state is the
-//! inertial navigation's, every cycle.
+//! inertial navigation's while coasting (copied to it at each of the filter's cycles: a
+//! radar mark, a record, a long cycle); when the orbiter thrusted since the filter's last
+//! cycle the inertial navigation's average-g state (which saw the sensed delta-v) replaces
+//! the filter's, and the maneuvers' execution errors reach the filter then as one summed
+//! variance. With options A and B the filter does not estimate the orbiter: its orbiter
+//! state is the inertial navigation's at each of its cycles.
 
 use super::inertial::InertialNav;
 use super::telemetry::{MarkEntry, MarksMsg, status_key};
@@ -58,6 +60,19 @@ pub(crate) struct RelativeChannel {
     next_radar: SimTime,
     /// The orbiter maneuver in progress: (start time s, total sensed delta-v then, ECI m/s).
     maneuver: Option<(f64, Vector3<f64>)>,
+    /// Maneuvers completed since the filter last ran, waiting for its next cycle.
+    pending: Option<PendingManeuvers>,
+}
+
+/// Orbiter maneuvers completed between two cycles of the filter (the jet pulses of the
+/// proximity phases come every few seconds; the filter takes them at its next cycle, a mark,
+/// a record or a long cycle, instead of being extrapolated after each).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PendingManeuvers {
+    /// End of the last one, s.
+    t_end_s: f64,
+    /// Sum of their execution-error variances (`ManeuverError`, per axis), m^2/s^2.
+    variance_mps2: f64,
 }
 
 /// The outcome of one radar frame as telemetry reports it.
@@ -107,6 +122,7 @@ impl RelativeChannel {
             in_reach: true,
             next_radar: SimTime::ZERO,
             maneuver: None,
+            pending: None,
         }
         .with_reach())
     }
@@ -182,28 +198,48 @@ impl RelativeChannel {
         (self.commanded() && self.next_radar > t).then_some(self.next_radar)
     }
 
+    /// The orbiter's thrusting as the inertial navigation sensed it this cycle (every FSW
+    /// cycle, before [`Self::needs_cycle`]): a maneuver starts at the first cycle with sensed
+    /// delta-v and, at the first coast cycle after it (`maneuver_done`), its execution error
+    /// ([`gnc::nav::relative::ManeuverError`] of its |delta-v| and duration) waits
+    /// for the filter's next cycle.
+    pub fn note_thrust(&mut self, t_s: f64, inertial: &InertialNav, maneuver_done: bool) {
+        let Some(f) = self.filter.as_ref() else {
+            return;
+        };
+        if inertial.used_delta_v && self.maneuver.is_none() {
+            self.maneuver = Some((t_s, inertial.delta_v_total_eci()));
+        }
+        if maneuver_done {
+            let p = self.pending.get_or_insert(PendingManeuvers {
+                t_end_s: t_s,
+                variance_mps2: 0.0,
+            });
+            p.t_end_s = t_s;
+            if let Some((t0, dv0)) = self.maneuver.take() {
+                let dv = (inertial.delta_v_total_eci() - dv0).norm();
+                let sigma = f.config.maneuver_error.sigma_mps(dv, t_s - t0);
+                if sigma.is_finite() && sigma > 0.0 {
+                    p.variance_mps2 += sigma * sigma;
+                }
+            }
+        }
+    }
+
     /// Whether the cycle at `t` must bring the filter to its time: a radar frame is due,
-    /// the estimate is recorded, or the state changed by a burn.
-    pub fn needs_cycle(
-        &self,
-        t: SimTime,
-        record: bool,
-        inertial: &InertialNav,
-        long: bool,
-    ) -> bool {
-        self.filter.is_some() && (record || long || inertial.used_delta_v || self.radar_due(t))
+    /// the estimate is recorded or the cycle is long. Between such cycles the inertial
+    /// navigation carries the orbiter's state, burns and jet pulses included.
+    pub fn needs_cycle(&self, t: SimTime, record: bool, long: bool) -> bool {
+        self.filter.is_some() && (record || long || self.radar_due(t))
     }
 
     /// Bring the filter to `t_s` and keep one onboard orbiter state (see the module
-    /// documentation); `maneuver_done` at the first coast cycle after a burn. Between such
-    /// cycles (the short cycles of tracking between two marks) the inertial navigation
-    /// carries the orbiter's state alone.
-    pub fn on_cycle(
-        &mut self,
-        t_s: f64,
-        inertial: &mut InertialNav,
-        maneuver_done: bool,
-    ) -> Result<(), MissionError> {
+    /// documentation): the inertial navigation's replaces the filter's while thrusting and
+    /// after any maneuver since the filter's last cycle (it carried the sensed delta-v), the
+    /// filter's replaces the inertial navigation's otherwise; the maneuvers completed since
+    /// then are reported to the filter (their execution errors, and the last one's end for
+    /// the W reinitialisation rules).
+    pub fn on_cycle(&mut self, t_s: f64, inertial: &mut InertialNav) -> Result<(), MissionError> {
         let Some(f) = self.filter.as_mut() else {
             return Ok(());
         };
@@ -215,19 +251,17 @@ impl RelativeChannel {
             v_eci_mps: s.v_eci_mps,
         };
         let both = f.config.option.vehicles == EstimatedVehicles::Both;
-        if inertial.used_delta_v || !both {
+        let pending = self.pending.take();
+        if inertial.used_delta_v || pending.is_some() || !both {
             f.set_vehicle(Vehicle::Primary, own);
         } else {
             let p = f.vehicle(Vehicle::Primary);
             inertial.set_orbit(p.r_eci_m, p.v_eci_mps);
         }
-        if inertial.used_delta_v && self.maneuver.is_none() {
-            self.maneuver = Some((t_s, inertial.delta_v_total_eci()));
-        }
-        if maneuver_done {
-            f.maneuver_completed(t_s, false);
-            if let Some((t0, dv0)) = self.maneuver.take() {
-                f.maneuver_executed((inertial.delta_v_total_eci() - dv0).norm(), t_s - t0);
+        if let Some(p) = pending {
+            f.maneuver_completed(p.t_end_s, false);
+            if p.variance_mps2 > 0.0 {
+                f.apply_delta_v(Vehicle::Primary, Vector3::zeros(), p.variance_mps2.sqrt());
             }
         }
         self.update_reach();

@@ -9,6 +9,7 @@ use gnc::io::{DockingSensorFrame, DockingSensorMount, ImuSample, RadarMeasuremen
 use nalgebra::{UnitQuaternion, Vector3};
 use sim::body::RigidState;
 use sim::random::stream;
+use std::time::{Duration, Instant};
 use vehicles::dynamics::IDX_DV;
 use vehicles::model::DockingLights;
 use vehicles::sensors::beacon::BeaconInterrogator;
@@ -56,6 +57,9 @@ pub(crate) struct Sensors {
     pub horizon: Option<HorizonSensor>,
     /// Star trackers (9.6.2.1), if the vehicle has them.
     pub star_tracker: Option<StarTracker>,
+    /// Wall-clock time spent in the sensor models (the simulated hardware, not the flight
+    /// software) so far.
+    pub wall: Duration,
 }
 
 impl Sensors {
@@ -100,10 +104,12 @@ impl Sensors {
                 )),
                 _ => None,
             },
+            wall: Duration::ZERO,
         }
     }
 
-    /// One IMU cycle from the truth at its start and end; `None` without an IMU.
+    /// One IMU cycle from the truth at its start and end; `None` without an IMU (the
+    /// caller adds its time to [`Self::wall`], with the cycle's other truth-side work).
     pub fn imu_sample(
         &mut self,
         t_s: f64,
@@ -132,7 +138,10 @@ impl Sensors {
     ) -> Option<RadarMeasurement> {
         let radar = self.radar.as_mut()?;
         let target = now.target.as_ref()?;
-        Some(radar.sample(t_s, &now.orbiter, com_body_m, target))
+        let start = Instant::now();
+        let m = radar.sample(t_s, &now.orbiter, com_body_m, target);
+        self.wall += start.elapsed();
+        Some(m)
     }
 
     /// One docking-sensor frame of the target's lights (`com_body_m`: each vehicle's centre
@@ -147,14 +156,17 @@ impl Sensors {
     ) -> Option<DockingSensorFrame> {
         let sensor = self.docking.as_mut()?;
         let target = now.target.as_ref()?;
-        Some(sensor.sample(
+        let start = Instant::now();
+        let f = sensor.sample(
             t_s,
             &now.orbiter,
             com_body_m,
             target,
             target_com_body_m,
             lights,
-        ))
+        );
+        self.wall += start.elapsed();
+        Some(f)
     }
 
     /// The docking-sensor mount as docking navigation uses it (relative to the body
