@@ -20,7 +20,7 @@ use gnc::nav::iru::{
 use gnc::rng::SplitMix64;
 use gnc::study::iru_appendix_b::{
     CHI2_95_4DOF, CHI2_95_5DOF, ESTIMATED_HEADING_BIAS_DEG, NOMINAL_ATTITUDE_DEG, ORBITS,
-    OrbitGeometry, OrbitStats, Setup, StudyConfig, StudyReport, run_study, seed_orbit_stats,
+    OrbitGeometry, Setup, StudyConfig, StudyReport, run_study, seed_orbit_stats, seed_z_scores,
 };
 use nalgebra::UnitQuaternion;
 use std::sync::OnceLock;
@@ -43,18 +43,10 @@ fn report() -> &'static StudyReport {
     })
 }
 
-fn z_scores(stats: &[OrbitStats]) -> Vec<f64> {
-    stats
-        .iter()
-        .zip(&ORBITS)
-        .filter_map(|(s, o)| s.z_vs(o.seed_pct))
-        .collect()
-}
-
 #[test]
 fn val_appendix_b_centred_limit_cycle_misses_three_figures() {
     let r = report();
-    let z = z_scores(&r.centred);
+    let z = seed_z_scores(&r.centred);
     let (chi2, _) = r.chi2();
     println!("centred: z {z:.1?}, chi-square {chi2:.1} (5 dof, 95 % bound {CHI2_95_5DOF})");
     // B-3 and B-4 agree; B-1, B-2 and B-5 do not: the reason the heading bias is needed
@@ -77,15 +69,7 @@ fn val_appendix_b_heading_bias_reproduces_the_five_figures() {
         .fit
         .as_ref()
         .expect("the default study estimates the bias");
-    println!(
-        "heading bias: figures alone {:.1} deg ({:.1} to {:.1}); with the narrative {:.1} deg ({:.1} to {:.1})",
-        fit.figures_bias_deg,
-        fit.figures_interval_deg.0,
-        fit.figures_interval_deg.1,
-        fit.bias_deg,
-        fit.interval_deg.0,
-        fit.interval_deg.1
-    );
+    println!("heading bias: {fit}");
     assert!((6.0..=12.0).contains(&fit.figures_bias_deg), "{fit:?}");
     assert!(
         fit.interval_deg.0 < fit.bias_deg && fit.bias_deg < fit.interval_deg.1,
@@ -101,7 +85,7 @@ fn val_appendix_b_heading_bias_reproduces_the_five_figures() {
     let best = fit.curve.iter().map(|p| p.chi2).fold(f64::MAX, f64::min);
     assert!(fit.curve[0].chi2 > 10.0 * best);
 
-    let z = z_scores(&r.biased);
+    let z = seed_z_scores(&r.biased);
     let (_, chi2) = r.chi2();
     println!(
         "at {:.1} deg: z {z:.1?}, chi-square {chi2:.1} (4 dof, 95 % bound {CHI2_95_4DOF})",

@@ -3,6 +3,7 @@
 
 use super::{NarrativeCheck, Setup, chi_square, galactic_narrative, seed_orbit_stats};
 use crate::nav::iru::StarTable;
+use std::fmt;
 
 /// One grid value of the estimate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,6 +48,21 @@ pub struct BiasFit {
     pub bias_deg: f64,
     /// Interval where the combined log-likelihood is within 1/2 of its maximum, deg.
     pub interval_deg: (f64, f64),
+}
+
+impl fmt::Display for BiasFit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{:.1} deg with the galactic narrative (log-likelihood within 1/2 of its maximum: {:.1} to {:.1} deg); {:.1} deg from the five figures alone (chi-square within 1 of its minimum: {:.1} to {:.1} deg)",
+            self.bias_deg,
+            self.interval_deg.0,
+            self.interval_deg.1,
+            self.figures_bias_deg,
+            self.figures_interval_deg.0,
+            self.figures_interval_deg.1
+        )
+    }
 }
 
 /// The parabola vertex through the grid optimum `k` of `y` and its neighbours (the grid

@@ -53,7 +53,7 @@ pub use orbit_run::{OrbitRun, Outcome, draw_phases, fly_orbit};
 pub use report::{StudyConfig, StudyReport, run_study};
 pub use stats::{
     CHI2_95_4DOF, CHI2_95_5DOF, OrbitStats, chi_square, chi2_survival_even, orbit_stats,
-    seed_orbit_stats,
+    seed_orbit_stats, seed_z_scores,
 };
 
 /// Orbital central-angle rate u-dot, deg/s (App. B [DOC]).

@@ -5,7 +5,7 @@ use super::{
     BiasFit, CHI2_95_4DOF, CHI2_95_5DOF, ECLIPTIC_AS_PRINTED, FovScaling, NarrativeCheck,
     ORBIT_RATE_DEG_S, ORBITS, OrbitRun, OrbitStats, POINTS_PER_ORBIT, Setup, chi_square,
     chi2_survival_even, draw_phases, fig_b7, fit_heading_bias, fly_orbit, galactic_narrative,
-    orbit_stats, seed_orbit_stats,
+    orbit_stats, seed_orbit_stats, seed_z_scores,
 };
 use crate::nav::iru::StarTable;
 use std::fmt;
@@ -72,13 +72,7 @@ impl StudyReport {
     /// Figures reproduced within 2 sigma of one run, centred and at the bias.
     #[must_use]
     pub fn within_2_sigma(&self) -> (usize, usize) {
-        let count = |v: &[OrbitStats]| {
-            v.iter()
-                .zip(&ORBITS)
-                .filter_map(|(s, o)| s.z_vs(o.seed_pct))
-                .filter(|z| z.abs() <= 2.0)
-                .count()
-        };
+        let count = |v: &[OrbitStats]| seed_z_scores(v).iter().filter(|z| z.abs() <= 2.0).count();
         (count(&self.centred), count(&self.biased))
     }
 
@@ -179,15 +173,7 @@ fn orbit_table(f: &mut fmt::Formatter<'_>, stats: &[OrbitStats]) -> fmt::Result 
 fn fit_section(f: &mut fmt::Formatter<'_>, fit: &BiasFit) -> fmt::Result {
     writeln!(
         f,
-        "\n  Heading bias (nose towards the orbit normal) estimated from the seed:\n    \
-         from the five figures alone {:.1} deg (chi-square within 1 of its minimum: {:.1} to {:.1} deg);\n    \
-         with the galactic narrative {:.1} deg (log-likelihood within 1/2 of its maximum: {:.1} to {:.1} deg)",
-        fit.figures_bias_deg,
-        fit.figures_interval_deg.0,
-        fit.figures_interval_deg.1,
-        fit.bias_deg,
-        fit.interval_deg.0,
-        fit.interval_deg.1
+        "\n  Heading bias (nose towards the orbit normal) estimated from the seed: {fit}"
     )?;
     writeln!(
         f,

@@ -68,12 +68,18 @@ pub fn orbit_stats(
 /// error (`OrbitStats::z_vs`); `stats[k]` belongs to `ORBITS[k]`.
 #[must_use]
 pub fn chi_square(stats: &[OrbitStats]) -> f64 {
+    seed_z_scores(stats).iter().map(|z| z * z).sum()
+}
+
+/// The z of each orbit with a seed figure (`OrbitStats::z_vs`), in `ORBITS` order;
+/// `stats[k]` belongs to `ORBITS[k]`.
+#[must_use]
+pub fn seed_z_scores(stats: &[OrbitStats]) -> Vec<f64> {
     stats
         .iter()
         .zip(&ORBITS)
         .filter_map(|(s, o)| s.z_vs(o.seed_pct))
-        .map(|z| z * z)
-        .sum()
+        .collect()
 }
 
 /// Statistics of the five orbits with a seed figure (B-1 to B-5) under `setup`.
