@@ -32,7 +32,7 @@
 //! seed's 8.5 deg, the centred limit cycle never gives the 25-35 min gap of the narrative,
 //! and Fig. B-7's area scaling holds at the bias and not centred ([`FovScaling`]). What
 //! does not come out: B-6, whose caption is lost, should by the figures' order be at
-//! 59.5 % or more, and the ecliptic orbit gives about 49 % (54 % at the printed 33 deg);
+//! 59.5 % or more, and the ecliptic orbit gives about 49 % (55 % at the printed 33 deg);
 //! Fig. B-7's "average delay grows faster than the inverse square" gives 2.7 against 2.9.
 
 use crate::constants::MU_EARTH;
