@@ -40,7 +40,8 @@ pub struct Summary {
     /// Wall-clock time of the run (s). With its parts below, the only non-deterministic
     /// figures of the file.
     pub wall_time_s: f64,
-    /// Part of `wall_time_s` spent in the flight software: sensor models and navigation (s).
+    /// Part of `wall_time_s` spent in the flight software cycle: the sensor models it reads,
+    /// navigation, guidance and control, without writing telemetry (s).
     #[serde(default)]
     pub fsw_wall_time_s: f64,
     /// Part of `fsw_wall_time_s` spent in navigation: the inertial, orbit, relative and

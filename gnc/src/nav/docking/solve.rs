@@ -99,6 +99,8 @@ fn scan_grid(r_m: f64) -> [f64; GRID_LINEAR + 1 + GRID_GEOMETRIC] {
     // ascending: 0.8^59 .. 0.8^1
     let geometric = |j: usize| r_m * 0.8f64.powi((GRID_GEOMETRIC - j) as i32);
     let mut grid = [0.0; GRID_LINEAR + 1 + GRID_GEOMETRIC];
+    // (`powi` is evaluated at run time here as in the sorted grid it replaces: a constant
+    // exponent may fold to other last bits)
     let (mut i, mut j) = (0usize, 0usize);
     for g in &mut grid {
         let take_linear =

@@ -289,7 +289,7 @@ pub struct RelativeNavConfig {
     /// Largest physical range rate, m/s (recommended 500 m/s).
     pub max_range_rate_mps: f64,
     /// Execution error of the orbiter's own maneuvers, added to its velocity uncertainty
-    /// when a maneuver ends ([`super::RelativeNav::maneuver_executed`]).
+    /// when a maneuver ends ([`super::RelativeNav::maneuvers_executed`]).
     pub maneuver_error: ManeuverError,
 }
 

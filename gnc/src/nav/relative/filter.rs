@@ -233,13 +233,13 @@ impl RelativeNav {
         self.reinit.maneuver_completed(t_s, was_tpi);
     }
 
-    /// The orbiter's own maneuver of `dv_mps` (sensed |delta-v|, m/s) over `t_thrust_s` (s)
-    /// has ended: its execution error ([`super::config::ManeuverError`]) is added to the
-    /// primary's velocity uncertainty (the state is the navigated one: nothing to add).
-    pub fn maneuver_executed(&mut self, dv_mps: f64, t_thrust_s: f64) {
-        let sigma = self.config.maneuver_error.sigma_mps(dv_mps, t_thrust_s);
-        if sigma.is_finite() && sigma > 0.0 {
-            self.apply_delta_v(Vehicle::Primary, Vector3::zeros(), sigma);
+    /// The orbiter's own maneuvers since the filter's last cycle have ended: the sum of
+    /// their execution-error variances (each [`super::config::ManeuverError::sigma_mps`]
+    /// squared, m^2/s^2 per axis) is added to the primary's velocity uncertainty (the state
+    /// is the navigated one: nothing to add).
+    pub fn maneuvers_executed(&mut self, variance_mps2: f64) {
+        if variance_mps2.is_finite() && variance_mps2 > 0.0 {
+            self.apply_delta_v(Vehicle::Primary, Vector3::zeros(), variance_mps2.sqrt());
         }
     }
 

@@ -1,7 +1,7 @@
 //! Estimate of the heading bias of the seed's App. B runs from what the seed gives: its five
 //! figures and its narrative of one galactic run (module docs of `iru_appendix_b`).
 
-use super::{NarrativeCheck, Setup, chi_square, galactic_narrative, seed_orbit_stats};
+use super::{NarrativeCheck, SEED_ORBITS, Setup, chi_square, survey};
 use crate::nav::iru::StarTable;
 use std::fmt;
 
@@ -108,11 +108,11 @@ pub fn fit_heading_bias(
     let curve: Vec<BiasPoint> = grid_deg
         .iter()
         .map(|&b| {
-            let s = setup.with_heading_bias(b);
+            let sv = survey(table, &setup.with_heading_bias(b), phases, SEED_ORBITS);
             BiasPoint {
                 bias_deg: b,
-                chi2: chi_square(&seed_orbit_stats(table, &s, phases)),
-                narrative: galactic_narrative(table, &s, phases),
+                chi2: chi_square(&sv.stats),
+                narrative: sv.narrative,
             }
         })
         .collect();

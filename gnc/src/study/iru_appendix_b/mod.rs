@@ -49,11 +49,11 @@ mod stats;
 
 pub use fit::{BiasFit, BiasPoint, fit_heading_bias};
 pub use narrative::{FovScaling, NarrativeCheck, NarrativeFacts, fig_b7, galactic_narrative};
-pub use orbit_run::{OrbitRun, Outcome, draw_phases, fly_orbit};
+pub use orbit_run::{OrbitRun, Outcome, draw_phases, fly_orbit, orbit_runs};
 pub use report::{StudyConfig, StudyReport, run_study};
 pub use stats::{
-    CHI2_95_4DOF, CHI2_95_5DOF, OrbitStats, chi_square, chi2_survival_even, orbit_stats,
-    seed_orbit_stats, seed_z_scores,
+    CHI2_95_4DOF, CHI2_95_5DOF, OrbitStats, SEED_ORBITS, Survey, chi_square, chi2_survival_even,
+    orbit_stats, seed_orbit_stats, seed_z_scores, survey,
 };
 
 /// Orbital central-angle rate u-dot, deg/s (App. B [DOC]).

@@ -2,7 +2,7 @@
 //! (B-1) and the reduced field of Fig. B-7 (seed 9.6.2.1 App. B [DOC]), as checks of a
 //! setup.
 
-use super::{FIG_B7_FOV_DEG, ORBITS, OrbitRun, Outcome, SAMPLE_INTERVAL_S, Setup, fly_orbit};
+use super::{FIG_B7_FOV_DEG, ORBITS, OrbitRun, Outcome, SAMPLE_INTERVAL_S, Setup, orbit_runs};
 use super::{orbit_stats, stats::OrbitStats};
 use crate::nav::iru::StarTable;
 
@@ -79,25 +79,32 @@ pub struct NarrativeCheck {
     pub all_three: usize,
 }
 
+impl NarrativeCheck {
+    /// Count the narrative's facts over galactic (B-1) runs.
+    #[must_use]
+    pub fn of_runs(runs: &[OrbitRun]) -> NarrativeCheck {
+        let mut c = NarrativeCheck {
+            runs: runs.len(),
+            sun_window: 0,
+            sparse_gap: 0,
+            worst_near_62: 0,
+            all_three: 0,
+        };
+        for run in runs {
+            let f = NarrativeFacts::of_run(run);
+            c.sun_window += usize::from(f.sun_window_within_3_min);
+            c.sparse_gap += usize::from(f.sparse_gap_25_35_min);
+            c.worst_near_62 += usize::from(f.worst_delay_near_62_min);
+            c.all_three += usize::from(f.all());
+        }
+        c
+    }
+}
+
 /// Fly B-1 once per phase draw under `setup` and count the narrative's facts.
 #[must_use]
 pub fn galactic_narrative(table: &StarTable, setup: &Setup, phases: &[[f64; 3]]) -> NarrativeCheck {
-    let mounts = setup.mounts();
-    let mut c = NarrativeCheck {
-        runs: phases.len(),
-        sun_window: 0,
-        sparse_gap: 0,
-        worst_near_62: 0,
-        all_three: 0,
-    };
-    for ph in phases {
-        let f = NarrativeFacts::of_run(&fly_orbit(table, &mounts, setup, &ORBITS[0], *ph));
-        c.sun_window += usize::from(f.sun_window_within_3_min);
-        c.sparse_gap += usize::from(f.sparse_gap_25_35_min);
-        c.worst_near_62 += usize::from(f.worst_delay_near_62_min);
-        c.all_three += usize::from(f.all());
-    }
-    c
+    NarrativeCheck::of_runs(&orbit_runs(table, setup, &ORBITS[0], phases))
 }
 
 /// Fig. B-7: the FOV radius reduced from 8.5 to 5.0 deg on the orbit perpendicular to the
@@ -134,11 +141,17 @@ impl FovScaling {
     }
 }
 
-/// Fly Fig. B-7's comparison under `setup` (its FOV is the full one).
+/// Fly Fig. B-7's comparison under `setup` (its FOV is the full one), given B-2's
+/// statistics at the full field under `setup` (flown once by the caller's survey).
 #[must_use]
-pub fn fig_b7(table: &StarTable, setup: &Setup, phases: &[[f64; 3]]) -> FovScaling {
+pub fn fig_b7(
+    table: &StarTable,
+    setup: &Setup,
+    phases: &[[f64; 3]],
+    full: OrbitStats,
+) -> FovScaling {
     FovScaling {
-        full: orbit_stats(table, setup, &ORBITS[1], phases),
+        full,
         reduced: orbit_stats(table, &setup.with_fov(FIG_B7_FOV_DEG), &ORBITS[1], phases),
     }
 }

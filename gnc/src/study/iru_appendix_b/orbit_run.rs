@@ -141,6 +141,21 @@ pub fn fly_orbit(
     OrbitRun { outcomes }
 }
 
+/// Fly `orbit` once per phase draw.
+#[must_use]
+pub fn orbit_runs(
+    table: &StarTable,
+    setup: &Setup,
+    orbit: &Orbit,
+    phases: &[[f64; 3]],
+) -> Vec<OrbitRun> {
+    let mounts = setup.mounts();
+    phases
+        .iter()
+        .map(|ph| fly_orbit(table, &mounts, setup, orbit, *ph))
+        .collect()
+}
+
 /// The limit-cycle phases of `draws` runs from `seed`: the same for every orbit and every
 /// setup, so that setups are compared on the same draws.
 #[must_use]

@@ -4,8 +4,8 @@
 use super::{
     BiasFit, CHI2_95_4DOF, CHI2_95_5DOF, ECLIPTIC_AS_PRINTED, FovScaling, NarrativeCheck,
     ORBIT_RATE_DEG_S, ORBITS, OrbitRun, OrbitStats, POINTS_PER_ORBIT, Setup, chi_square,
-    chi2_survival_even, draw_phases, fig_b7, fit_heading_bias, fly_orbit, galactic_narrative,
-    orbit_stats, seed_orbit_stats, seed_z_scores,
+    chi2_survival_even, draw_phases, fig_b7, fit_heading_bias, fly_orbit, orbit_stats,
+    seed_orbit_stats, seed_z_scores, survey,
 };
 use crate::nav::iru::StarTable;
 use std::fmt;
@@ -92,12 +92,7 @@ impl StudyReport {
 pub fn run_study(table: &StarTable, config: &StudyConfig) -> StudyReport {
     let phases = draw_phases(config.draws.max(1), config.seed);
     let base = Setup::default();
-    let all = |s: &Setup| -> Vec<OrbitStats> {
-        ORBITS
-            .iter()
-            .map(|o| orbit_stats(table, s, o, &phases))
-            .collect()
-    };
+    let centred = survey(table, &base, &phases, ORBITS.len());
     let fit = match config.heading_bias_deg {
         Some(_) => None,
         None => Some(fit_heading_bias(
@@ -112,6 +107,7 @@ pub fn run_study(table: &StarTable, config: &StudyConfig) -> StudyReport {
         .or(fit.as_ref().map(|f| f.bias_deg))
         .unwrap_or(0.0);
     let biased_setup = base.with_heading_bias(bias_deg);
+    let biased = survey(table, &biased_setup, &phases, ORBITS.len());
     let fov_curve = config
         .fov_grid_deg
         .iter()
@@ -123,19 +119,16 @@ pub fn run_study(table: &StarTable, config: &StudyConfig) -> StudyReport {
     let mounts = biased_setup.mounts();
     StudyReport {
         config: config.clone(),
-        centred: all(&base),
+        fov_scaling: [
+            fig_b7(table, &base, &phases, centred.stats[1]),
+            fig_b7(table, &biased_setup, &phases, biased.stats[1]),
+        ],
+        narrative: [centred.narrative, biased.narrative],
+        centred: centred.stats,
         fit,
         bias_deg,
-        biased: all(&biased_setup),
+        biased: biased.stats,
         fov_curve,
-        narrative: [
-            galactic_narrative(table, &base, &phases),
-            galactic_narrative(table, &biased_setup, &phases),
-        ],
-        fov_scaling: [
-            fig_b7(table, &base, &phases),
-            fig_b7(table, &biased_setup, &phases),
-        ],
         ecliptic_as_printed: orbit_stats(table, &biased_setup, &ECLIPTIC_AS_PRINTED, &phases),
         example_runs: ORBITS
             .iter()

@@ -1,8 +1,11 @@
 //! Statistics of App. B orbits over limit-cycle phase draws and their chi-square against
 //! the seed's five figures (seed 9.6.2.1 App. B).
 
-use super::{ORBITS, Orbit, Setup, fly_orbit};
+use super::{NarrativeCheck, ORBITS, Orbit, OrbitRun, Setup, orbit_runs};
 use crate::nav::iru::StarTable;
+
+/// The orbits of [`ORBITS`] with a seed figure: the first five.
+pub const SEED_ORBITS: usize = 5;
 
 /// Statistics of one orbit over the draws.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,26 +44,63 @@ pub fn orbit_stats(
     orbit: &Orbit,
     phases: &[[f64; 3]],
 ) -> OrbitStats {
-    let mounts = setup.mounts();
-    let (mut s, mut s2, mut maxd, mut delay, mut np) = (0.0, 0.0, 0.0f64, 0.0, 0usize);
-    for ph in phases {
-        let run = fly_orbit(table, &mounts, setup, orbit, *ph);
-        let p = run.immediate_pct();
-        s += p;
-        s2 += p * p;
-        maxd = maxd.max(run.worst_delay().map_or(0.0, |w| w.0));
-        delay += run.mean_delay_s(setup.selection.max_delay_s);
-        np += run.not_possible();
+    OrbitStats::of_runs(
+        &orbit_runs(table, setup, orbit, phases),
+        setup.selection.max_delay_s,
+    )
+}
+
+impl OrbitStats {
+    /// Summarise the runs of one orbit (`limit_s`: the delay limit a point without a pair
+    /// counts at in the mean delay).
+    #[must_use]
+    pub fn of_runs(runs: &[OrbitRun], limit_s: f64) -> OrbitStats {
+        let (mut s, mut s2, mut maxd, mut delay, mut np) = (0.0, 0.0, 0.0f64, 0.0, 0usize);
+        for run in runs {
+            let p = run.immediate_pct();
+            s += p;
+            s2 += p * p;
+            maxd = maxd.max(run.worst_delay().map_or(0.0, |w| w.0));
+            delay += run.mean_delay_s(limit_s);
+            np += run.not_possible();
+        }
+        let n = runs.len().max(1) as f64;
+        let mean = s / n;
+        OrbitStats {
+            mean_pct: mean,
+            sd_pct: (s2 / n - mean * mean).max(0.0).sqrt(),
+            runs: runs.len(),
+            max_delay_s: maxd,
+            mean_delay_with_limit_s: delay / n,
+            not_possible: np,
+        }
     }
-    let n = phases.len().max(1) as f64;
-    let mean = s / n;
-    OrbitStats {
-        mean_pct: mean,
-        sd_pct: (s2 / n - mean * mean).max(0.0).sqrt(),
-        runs: phases.len(),
-        max_delay_s: maxd,
-        mean_delay_with_limit_s: delay / n,
-        not_possible: np,
+}
+
+/// A setup flown over the first orbits of [`ORBITS`]: their statistics, and the galactic
+/// narrative's facts from the same B-1 runs (each orbit flown once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Survey {
+    /// Statistics of `ORBITS[k]`, in order.
+    pub stats: Vec<OrbitStats>,
+    /// The narrative's facts over the B-1 runs.
+    pub narrative: NarrativeCheck,
+}
+
+/// Fly `ORBITS[..n_orbits]` (`n_orbits >= 1`: B-1 is always flown) under `setup`.
+#[must_use]
+pub fn survey(table: &StarTable, setup: &Setup, phases: &[[f64; 3]], n_orbits: usize) -> Survey {
+    let limit = setup.selection.max_delay_s;
+    let galactic = orbit_runs(table, setup, &ORBITS[0], phases);
+    let mut stats = vec![OrbitStats::of_runs(&galactic, limit)];
+    stats.extend(
+        ORBITS[1..n_orbits.clamp(1, ORBITS.len())]
+            .iter()
+            .map(|o| orbit_stats(table, setup, o, phases)),
+    );
+    Survey {
+        stats,
+        narrative: NarrativeCheck::of_runs(&galactic),
     }
 }
 
@@ -85,11 +125,7 @@ pub fn seed_z_scores(stats: &[OrbitStats]) -> Vec<f64> {
 /// Statistics of the five orbits with a seed figure (B-1 to B-5) under `setup`.
 #[must_use]
 pub fn seed_orbit_stats(table: &StarTable, setup: &Setup, phases: &[[f64; 3]]) -> Vec<OrbitStats> {
-    ORBITS
-        .iter()
-        .filter(|o| o.seed_pct.is_some())
-        .map(|o| orbit_stats(table, setup, o, phases))
-        .collect()
+    survey(table, setup, phases, SEED_ORBITS).stats
 }
 
 /// Survival function of the chi-square distribution for an even number of degrees of

@@ -20,7 +20,7 @@
 //!    retried.
 
 use super::inertial::InertialNav;
-use super::sensors::{Sensors, Truth};
+use super::sensors::{Sensors, Truth, timed};
 use crate::error::MissionError;
 use crate::model::{AlignmentSettings, NavigationSettings};
 use gnc::io::StarTrackerMount;
@@ -32,7 +32,6 @@ use gnc::nav::iru::catalog::{CatalogStar, StarTable};
 use gnc::nav::iru::selection::{SelectionConfig, SkyState, available_stars, select_pair};
 use nalgebra::Vector3;
 use sim::time::SimTime;
-use std::time::Instant;
 use vehicles::sensors::Sky;
 use vehicles::sensors::star_tracker::TrackerCommand;
 
@@ -177,9 +176,9 @@ impl AlignmentChannel {
                 beta_rad,
                 star_id: s.star_id,
             };
-            let start = Instant::now();
-            let sighting = tracker.sight(t_s, s.tracker, command, &o.r_eci, &o.q_eci_to_body, sky);
-            sensors.wall += start.elapsed();
+            let sighting = timed(&mut sensors.wall, || {
+                tracker.sight(t_s, s.tracker, command, &o.r_eci, &o.q_eci_to_body, sky)
+            });
             match sighting {
                 Some(m) if m.status.is_valid() && m.star_id == Some(s.star_id) => {
                     marks.push((star.u_eci, measured_star_eci(&m, mount, &q_nav)));

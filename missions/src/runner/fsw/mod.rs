@@ -423,8 +423,8 @@ impl Fsw {
         self.next_wake
     }
 
-    /// Wall-clock time spent in the flight software so far (sensor models and navigation,
-    /// without writing its telemetry), s.
+    /// Wall-clock time spent in the flight software so far (sensor models, navigation,
+    /// guidance and control, without writing its telemetry), s.
     pub fn wall_time_s(&self) -> f64 {
         self.wall.saturating_sub(self.telemetry_wall).as_secs_f64()
     }

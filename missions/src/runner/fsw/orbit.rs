@@ -20,7 +20,7 @@
 //! or not it is interrogated, so its stream does not depend on the navigation.
 
 use super::inertial::InertialNav;
-use super::sensors::{Sensors, Truth};
+use super::sensors::{Sensors, Truth, timed};
 use super::telemetry::MarkEntry;
 use crate::error::MissionError;
 use crate::model::{NavigationSettings, OrbitNavSettings};
@@ -31,7 +31,6 @@ use gnc::nav::{MarkCounters, MarkOutcome};
 use nalgebra::{Vector3, Vector6};
 use serde::Serialize;
 use sim::time::SimTime;
-use std::time::Instant;
 use vehicles::sensors::Sky;
 use vehicles::sensors::stations::GroundStation;
 
@@ -207,13 +206,12 @@ impl OrbitChannel {
         {
             // Every station's reply is drawn (the stream stays independent of the
             // navigation); the flight software interrogates those it predicts in view.
-            let start = Instant::now();
-            let replies: Vec<_> = self
-                .stations
-                .iter()
-                .map(|g| b.interrogate(t_s, g, &o.r_eci, &o.v_eci, sky.gmst_rad))
-                .collect();
-            sensors.wall += start.elapsed();
+            let replies: Vec<_> = timed(&mut sensors.wall, || {
+                self.stations
+                    .iter()
+                    .map(|g| b.interrogate(t_s, g, &o.r_eci, &o.v_eci, sky.gmst_rad))
+                    .collect()
+            });
             for (k, m) in replies.iter().enumerate() {
                 let site = self.nav.config.sites[k];
                 let g = beacon_geometry(
@@ -266,9 +264,9 @@ impl OrbitChannel {
                 && psi.abs() <= fov
                 && horizon_eci.dot(&sky.sun_dir_eci) > 0.0
             {
-                let start = Instant::now();
-                let m = h.sample(t_s, phi, &o.r_eci, &o.q_eci_to_body, sky);
-                sensors.wall += start.elapsed();
+                let m = timed(&mut sensors.wall, || {
+                    h.sample(t_s, phi, &o.r_eci, &o.q_eci_to_body, sky)
+                });
                 self.counts.horizon_frames += 1;
                 let out = self.nav.incorporate_horizon(&m, &mount, &q);
                 self.counts.horizon_marks.record(&out);

@@ -260,9 +260,7 @@ impl RelativeChannel {
         }
         if let Some(p) = pending {
             f.maneuver_completed(p.t_end_s, false);
-            if p.variance_mps2 > 0.0 {
-                f.apply_delta_v(Vehicle::Primary, Vector3::zeros(), p.variance_mps2.sqrt());
-            }
+            f.maneuvers_executed(p.variance_mps2);
         }
         self.update_reach();
         Ok(())

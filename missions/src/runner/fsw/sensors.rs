@@ -43,6 +43,14 @@ impl Truth {
     }
 }
 
+/// Run a sensor model, adding its wall-clock time to `clock` ([`Sensors::wall`]).
+pub(crate) fn timed<T>(clock: &mut Duration, f: impl FnOnce() -> T) -> T {
+    let start = Instant::now();
+    let out = f();
+    *clock += start.elapsed();
+    out
+}
+
 /// The orbiter's navigation sensors, each with its own random stream.
 pub(crate) struct Sensors {
     /// Strapdown IMU (required in mode "navigated": the loader checks it).
@@ -138,10 +146,9 @@ impl Sensors {
     ) -> Option<RadarMeasurement> {
         let radar = self.radar.as_mut()?;
         let target = now.target.as_ref()?;
-        let start = Instant::now();
-        let m = radar.sample(t_s, &now.orbiter, com_body_m, target);
-        self.wall += start.elapsed();
-        Some(m)
+        Some(timed(&mut self.wall, || {
+            radar.sample(t_s, &now.orbiter, com_body_m, target)
+        }))
     }
 
     /// One docking-sensor frame of the target's lights (`com_body_m`: each vehicle's centre
@@ -156,17 +163,16 @@ impl Sensors {
     ) -> Option<DockingSensorFrame> {
         let sensor = self.docking.as_mut()?;
         let target = now.target.as_ref()?;
-        let start = Instant::now();
-        let f = sensor.sample(
-            t_s,
-            &now.orbiter,
-            com_body_m,
-            target,
-            target_com_body_m,
-            lights,
-        );
-        self.wall += start.elapsed();
-        Some(f)
+        Some(timed(&mut self.wall, || {
+            sensor.sample(
+                t_s,
+                &now.orbiter,
+                com_body_m,
+                target,
+                target_com_body_m,
+                lights,
+            )
+        }))
     }
 
     /// The docking-sensor mount as docking navigation uses it (relative to the body
